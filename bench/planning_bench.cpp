@@ -30,7 +30,7 @@ void BM_SwbfoPlanningStep(benchmark::State& state) {
   obs.goal = {300.0, 200.0};
   obs.obstacles = sensed;
   const SwbfoParams params;
-  for (auto _ : state) benchmark::DoNotOptimize(bfo_forage(obs, params, rng));
+  for (auto _ : state) benchmark::DoNotOptimize(bfo_forage(obs, params, Scale{}, rng));
   state.SetItemsProcessed(state.iterations());
   state.counters["sensed"] = static_cast<double>(n);
 }

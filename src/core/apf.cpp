@@ -20,7 +20,7 @@ Vec2 apf_repulsive_force(Vec2 q, Vec2 closest, double body, double k_rep, double
 ApfPlanner::ApfPlanner(const ApfParams& params, const PlannerContext& context)
     : params_(params),
       context_(context),
-      monitor_(params.stuck_window, params.stuck_distance, context.dt) {}
+      monitor_(params.stuck_window, params.stuck_distance, context.scale.dt) {}
 
 PlanStep ApfPlanner::step(const Observation& obs) {
   const Vec2 q = obs.pose.position;

@@ -49,9 +49,8 @@ double clearance_of(Vec2 p, const Observation& obs) {
 
 }  // namespace
 
-double moving_allowance(const SensedObstacle& o) {
-  constexpr double kMovingHorizon = 0.5;  // [s]
-  return norm(o.velocity) * kMovingHorizon;
+double moving_allowance(const SensedObstacle& o, const Scale& scale) {
+  return norm(o.velocity) * scale.body_time();
 }
 
 double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
@@ -70,7 +69,7 @@ std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
 }
 
 std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
-                                       const BfoParams& params) {
+                                       const BfoParams& params, const Scale& scale) {
   const Vec2 p = obs.pose.position;
   auto cost = [&](Vec2 x) { return bfo_cost(x, obs, params); };
   const double j_here = cost(p);
@@ -83,7 +82,7 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
   thread_local std::vector<std::pair<const SensedObstacle*, double>> near;
   near.clear();
   for (const SensedObstacle& o : obs.obstacles) {
-    const double extra = moving_allowance(o);
+    const double extra = moving_allowance(o, scale);
     if (o.surface.distance < params.step + keep + extra) near.emplace_back(&o, extra);
   }
   std::vector<ScoredCandidate> out;
@@ -111,30 +110,30 @@ std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored) {
   return best;
 }
 
-bool blocked_by_moving(const Observation& obs, double step, double margin) {
+bool blocked_by_moving(const Observation& obs, double step, double margin, const Scale& scale) {
   for (const SensedObstacle& o : obs.obstacles) {
-    if (is_moving(o) && o.surface.distance < obs.robot_radius + step + margin + 1.0) return true;
+    if (is_moving(o) && o.surface.distance < obs.robot_radius + step + margin + scale.body()) return true;
   }
   return false;
 }
 
-std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, Rng& rng) {
+std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, const Scale& scale, Rng& rng) {
   const auto candidates =
       bfo_candidates(obs.pose.position, params.step, static_cast<std::size_t>(params.bacteria), rng);
-  const auto scored = bfo_score(candidates, obs, params);
+  const auto scored = bfo_score(candidates, obs, params, scale);
   const auto best = bfo_select(scored);
   if (!best) return std::nullopt;
   return scored[*best].point;
 }
 
-double regulated_speed(const Observation& obs, double max_speed) {
+double regulated_speed(const Observation& obs, const Scale& scale) {
   double clearance = std::numeric_limits<double>::infinity();
   for (const SensedObstacle& o : obs.obstacles) clearance = std::min(clearance, o.surface.distance - obs.robot_radius);
-  return max_speed * std::clamp(clearance / 1.0, 0.15, 1.0);
+  return scale.max_speed * std::clamp(clearance / scale.body(), 0.15, 1.0);
 }
 
-Forager::Forager(const BfoParams& params, std::uint64_t seed, double max_speed)
-    : params_(params), rng_(seed), max_speed_(max_speed) {}
+Forager::Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale)
+    : params_(params), rng_(seed), scale_(scale) {}
 
 void Forager::reset() {
   target_.reset();
@@ -143,7 +142,7 @@ void Forager::reset() {
 }
 
 PlanStep Forager::step(const Observation& obs, bool& trapped) {
-  return step(obs, trapped, [&](Rng& rng) { return bfo_forage(obs, params_, rng); });
+  return step(obs, trapped, [&](Rng& rng) { return bfo_forage(obs, params_, scale_, rng); });
 }
 
 PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& choose) {
@@ -172,7 +171,7 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
   // Nothing admissible: hold still. A moving obstacle in the way may clear; a static trap will not.
   out.target = p;
   out.mode = "hold";
-  if (blocked_by_moving(obs, params.step, params.margin)) {
+  if (blocked_by_moving(obs, params.step, params.margin, scale_)) {
     if (blocked_since_ < 0.0) blocked_since_ = obs.t;
     if (obs.t - blocked_since_ < params.wait_time) {
       out.mode = "wait";
@@ -187,7 +186,7 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
 }
 
 BfoPlanner::BfoPlanner(const BfoParams& params, const PlannerContext& context)
-    : forager_(params, context.seed, context.max_speed) {}
+    : forager_(params, context.seed, context.scale) {}
 
 PlanStep BfoPlanner::step(const Observation& obs) {
   bool trapped = false;

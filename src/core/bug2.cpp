@@ -46,7 +46,7 @@ PlanStep Bug2Planner::step(const Observation& obs) {
     m_start_ = p;
   }
   PlanStep out;
-  out.max_speed = regulated_speed(obs, context_.max_speed);
+  out.max_speed = regulated_speed(obs, context_.scale);
   const double keep = 0.5 * params_.follow_distance;  // the least clearance a target may have
   const Vec2 to_goal = normalized(obs.goal - p);
   const double goal_distance = distance(p, obs.goal);

@@ -260,7 +260,7 @@ std::optional<double> optimal_length(const Scenario& scenario, std::size_t robot
   const auto path = shortest_path(scenario.bounds, scenario.obstacles, scenario.robots[robot].start,
                                   scenario.goal_of(robot), scenario.robot.radius, params);
   if (!path) return std::nullopt;
-  return length_to_goal_disc(*path, scenario.sim.goal_tolerance);
+  return length_to_goal_disc(*path, scenario.goal_tolerance());
 }
 
 }  // namespace forage

@@ -1,5 +1,6 @@
 #include "forage/planning/registry.hpp"
 
+#include <cmath>
 #include <span>
 #include <string>
 
@@ -16,15 +17,16 @@ namespace {
 /// One entry per planner: how to check its parameters and how to build it.
 struct PlannerEntry {
   std::string_view name;
-  void (*check)(const PlannerConfig&);
+  std::vector<ParamInfo> (*describe)(const PlannerConfig&, const Scale&);
   std::unique_ptr<LocalPlanner> (*make)(const PlannerConfig&, const PlannerContext&);
 };
 
 template <class Params, class Planner, const auto& Table>
 PlannerEntry entry(std::string_view name) {
-  return {name, [](const PlannerConfig& c) { (void)read_params<Params>(c, std::span(Table)); },
+  return {name,
+          [](const PlannerConfig& c, const Scale& s) { return describe_params<Params>(std::span(Table), c, s); },
           [](const PlannerConfig& c, const PlannerContext& ctx) -> std::unique_ptr<LocalPlanner> {
-            return std::make_unique<Planner>(read_params<Params>(c, std::span(Table)), ctx);
+            return std::make_unique<Planner>(read_params<Params>(c, std::span(Table), ctx.scale), ctx);
           }};
 }
 
@@ -56,7 +58,21 @@ std::vector<std::string_view> planner_names() {
   return names;
 }
 
-void validate_planner(const PlannerConfig& config) { find(config).check(config); }
+void validate_planner(const PlannerConfig& config, const Scale& scale) { (void)planner_params(config, scale); }
+
+std::vector<ParamInfo> planner_params(const PlannerConfig& config, const Scale& scale) {
+  std::vector<ParamInfo> out = find(config).describe(config, scale);
+  // A derived default must lie in its range like a given value (a tiny robot, say, would ask for
+  // a finer memory map than the range allows: the rule clamps it, and this checks it did).
+  for (const ParamInfo& p : out) {
+    const bool low = p.lo_open ? !(p.value > p.lo) : p.value < p.lo;
+    if (!p.given && (low || p.value > p.hi || !std::isfinite(p.value))) {
+      throw InputError("planner." + p.key, "the default for this robot, " + param_number(p.value) +
+                                               ", is out of range: give a value");
+    }
+  }
+  return out;
+}
 
 std::unique_ptr<LocalPlanner> make_planner(const PlannerConfig& config, const PlannerContext& context) {
   return find(config).make(config, context);

@@ -227,6 +227,8 @@ Vec2 Scenario::goal_of(std::size_t i) const {
   return robots[i].goal ? *robots[i].goal : goal.value_or(Vec2{});
 }
 
+double Scenario::goal_tolerance() const { return sim.goal_tolerance.value_or(4.0 * robot.radius); }
+
 double Scenario::yaw_of(std::size_t i) const {
   assert(i < robots.size());
   if (robots[i].yaw) return *robots[i].yaw;
@@ -252,14 +254,14 @@ void validate(const Scenario& s) {
   require_positive(s.robot.max_wheel_accel, "robot.max_wheel_accel");
   require_positive(s.sensor.range, "sensor.range");
 
-  validate_planner(s.planner);
+  validate_planner(s.planner, scale_of(s));
 
   if (s.swarm.comm_range) require_positive(*s.swarm.comm_range, "swarm.comm_range");
   require_non_negative(s.swarm.latency, "swarm.latency");
 
   require_positive(s.sim.dt, "sim.dt");
   require_positive(s.sim.max_time, "sim.max_time");
-  require_positive(s.sim.goal_tolerance, "sim.goal_tolerance");
+  if (s.sim.goal_tolerance) require_positive(*s.sim.goal_tolerance, "sim.goal_tolerance");
   if (s.sim.dt > s.sim.max_time) {
     throw InputError("sim.dt", "must be <= sim.max_time (" + num(s.sim.max_time) + "), got " + num(s.sim.dt));
   }

@@ -75,10 +75,7 @@ Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> 
     a.goal = scenario_.goal_of(i);
     a.state.pose = {scenario_.robots[i].start, wrap_angle(scenario_.yaw_of(i))};
     const PlannerContext context{.robot_index = static_cast<std::uint32_t>(i),
-                                 .robot_radius = scenario_.robot.radius,
-                                 .max_speed = scenario_.robot.max_wheel_speed,
-                                 .max_accel = scenario_.robot.max_wheel_accel,
-                                 .dt = scenario_.sim.dt,
+                                 .scale = scale_of(scenario_),
                                  .seed = mix_seed(scenario_.sim.seed, i),
                                  .bounds = scenario_.bounds};
     a.planner = make_planner(scenario_.planner, context);
@@ -230,7 +227,7 @@ bool Simulation::step() {
       ++rt.steps;
       if (a.collided) {
         a.status = RobotStatus::Collided;
-      } else if (distance(a.state.pose.position, a.goal) <= scenario_.sim.goal_tolerance) {
+      } else if (distance(a.state.pose.position, a.goal) <= scenario_.goal_tolerance()) {
         a.status = RobotStatus::Reached;
       } else if (t_ >= scenario_.sim.max_time - 1e-9 * dt) {
         a.status = RobotStatus::Timeout;

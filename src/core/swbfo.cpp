@@ -22,17 +22,17 @@ std::uint64_t cell_key(std::int32_t ix, std::int32_t iy) {
 /// the robot off walls it passes, not so much that it swerves round every obstacle it senses.
 constexpr double kFieldRepulsion = 0.3;
 
-/// How far the body's centre can go from p along the unit direction dir, in strides of 0.25 m
-/// up to max, keeping keep from every sensed obstacle (other robots only when robots is set).
+/// How far the body's centre can go from p along the unit direction dir, in strides of half a
+/// radius up to max, keeping keep from every sensed obstacle (other robots only when robots is set).
 double free_run(const Observation& obs, Vec2 p, Vec2 dir, double max, double keep, bool robots) {
-  constexpr double kStride = 0.25;  // [m]
+  const double stride = 0.5 * obs.robot_radius;  // [m]
   double run = 0.0;
-  while (run + kStride <= max) {
-    const Vec2 q = p + dir * (run + kStride);
+  while (run + stride <= max) {
+    const Vec2 q = p + dir * (run + stride);
     for (const SensedObstacle& o : obs.obstacles) {
       if ((robots || o.kind != SensedKind::Robot) && surface_distance(o, q) < keep) return run;
     }
-    run += kStride;
+    run += stride;
   }
   return run;
 }
@@ -46,7 +46,7 @@ Vec2 free_space_escape(const Observation& obs, double dis, double margin);
 SwbfoPlanner::SwbfoPlanner(const SwbfoParams& params, const PlannerContext& context)
     : params_(params),
       context_(context),
-      forager_(params, context.seed, context.max_speed),
+      forager_(params, context.seed, context.scale),
       map_(context.bounds, params.map_resolution) {}
 
 void SwbfoPlanner::reset_progress(const Observation& obs) {
@@ -73,16 +73,18 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
 void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh) {
   const Vec2 p = obs.pose.position;
   const std::size_t before = fresh.size();
-  // Map again once the robot has moved a metre: the view changes little in less.
-  if (!mapped_once_ || distance(p, mapped_at_) >= 1.0) {
+  // Map again once the robot has moved a body diameter: the view changes little in less.
+  const double body = context_.scale.body();
+  if (!mapped_once_ || distance(p, mapped_at_) >= body) {
     map_.sense(obs, obs.robot_radius + params_.margin, &fresh);
     mapped_once_ = true;
     mapped_at_ = p;
   }
   for (std::size_t k = before; k < fresh.size(); ++k) note_change(fresh[k].ix, fresh[k].iy, true);
-  // What it has seen, every 2 m: ground known to be free is cheaper than ground assumed free.
-  if (!seen_once_ || distance(p, seen_at_) >= 2.0) {
-    map_.see(p, obs.sensor_range - 1.0, &fresh);
+  // What it has seen, every two body diameters: ground known to be free is cheaper than ground
+  // assumed free. Only up to a diameter short of the range, where the view is sure.
+  if (!seen_once_ || distance(p, seen_at_) >= 2.0 * body) {
+    map_.see(p, std::max(obs.sensor_range - body, 0.5 * obs.sensor_range), &fresh);
     seen_once_ = true;
     seen_at_ = p;
   }
@@ -172,7 +174,8 @@ bool SwbfoPlanner::is_jam(const Observation& obs) const {
   bool jammed = false;
   bool static_obstacle = false;
   for (const SensedObstacle& o : obs.obstacles) {
-    if (o.kind == SensedKind::Robot && o.surface.distance < obs.robot_radius + params_.step + params_.margin + 1.0) {
+    if (o.kind == SensedKind::Robot &&
+        o.surface.distance < obs.robot_radius + params_.step + params_.margin + context_.scale.body()) {
       jammed = true;
     }
     if (o.kind == SensedKind::Obstacle && !is_moving(o)) static_obstacle = true;
@@ -251,7 +254,7 @@ std::optional<Vec2> SwbfoPlanner::choose_down_field(const Observation& obs, Rng&
   // the field's.
   BfoParams repel = params_;
   repel.h_goal = 0.0;
-  const auto scored = bfo_score(last_candidates_, obs, repel);
+  const auto scored = bfo_score(last_candidates_, obs, repel, context_.scale);
   const auto [w, w_value] = waypoint(obs);
   // The candidates are a step from the robot, which sees the waypoint: the straight distance to
   // it, then the field. Only when it sees no point of the way, the field itself.
@@ -278,10 +281,12 @@ double SwbfoPlanner::stopping_speed(const Observation& obs) const {
   // The field turns the robot sharply where the way turns (corners of corridors). Going straight
   // on while it brakes for the turn, it must not reach an obstacle: the speed from which it can
   // stop within the free run ahead of its heading.
-  constexpr double kLook = 3.0;  // [m]
+  // It looks three body diameters ahead and keeps a fifth of its radius; a tenth of its top
+  // speed is always allowed, to creep past what stands close beside its heading.
+  const Scale& s = context_.scale;
   const double run =
-      free_run(obs, obs.pose.position, from_angle(obs.pose.yaw), kLook, obs.robot_radius + 0.1, false);
-  return std::max(0.2, std::sqrt(2.0 * context_.max_accel * std::max(run - 0.25, 0.0)));
+      free_run(obs, obs.pose.position, from_angle(obs.pose.yaw), 3.0 * s.body(), 1.2 * obs.robot_radius, false);
+  return std::max(0.1 * s.max_speed, std::sqrt(2.0 * s.max_accel * std::max(run - 0.5 * s.radius, 0.0)));
 }
 
 void SwbfoPlanner::close_way(const Observation& obs, std::vector<MapCell>& fresh) {
@@ -313,11 +318,13 @@ void SwbfoPlanner::close_way(const Observation& obs, std::vector<MapCell>& fresh
 
 PlanStep SwbfoPlanner::descend(const Observation& obs) {
   const Vec2 p = obs.pose.position;
-  // A new field when the map has changed (at most once a second), or when the robot has left it.
+  // A new field when the map has changed (at most once in two body times: a second for the
+  // reference robot), or when the robot has left it.
   bool trap = false;
+  const double body_time = context_.scale.body_time();
   if (!field_valid_ || !field_.covers(p) || vos_changed_ ||
-      (map_changed_ && obs.t - field_time_ >= 1.0 && way_touched()) ||
-      (seen_changed_ && obs.t - field_time_ >= 5.0)) {
+      (map_changed_ && obs.t - field_time_ >= 2.0 * body_time && way_touched()) ||
+      (seen_changed_ && obs.t - field_time_ >= 10.0 * body_time)) {
     const double before = field_valid_ ? field_near(p) : GoalField::kInfinity;
     refresh_field(obs);
     // The way ahead was found closed: the robot stands in a pocket, the thesis's local minimum.
@@ -344,12 +351,12 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
   }
   bool trapped = false;
   PlanStep out = forager_.step(obs, trapped, [&](Rng& rng) { return choose_down_field(obs, rng); });
-  out.max_speed = std::min({out.max_speed, regulated_speed(obs, context_.max_speed), stopping_speed(obs)});
+  out.max_speed = std::min({out.max_speed, regulated_speed(obs, context_.scale), stopping_speed(obs)});
   if (out.mode == "forage") out.mode = "descend";
   // A new field may turn the way round. Turning at speed sweeps the body sideways, along an
   // arc the safety test of the target never saw: brake first, in a straight line, then turn.
   const double turn = std::abs(wrap_angle(angle_of(out.target - p) - obs.pose.yaw));
-  if (distance(out.target, p) > 1e-9 && turn > 1.0 && norm(obs.velocity) > 0.25) {
+  if (distance(out.target, p) > 1e-9 && turn > 1.0 && norm(obs.velocity) > 0.125 * context_.scale.max_speed) {
     out.target = p;
     out.mode = "brake";
   }
@@ -411,7 +418,7 @@ bool SwbfoPlanner::path_blocked(const Observation& obs, Vec2 waypoint) const {
   const double keep = obs.robot_radius + params_.margin;
   for (const SensedObstacle& o : obs.obstacles) {
     if (!is_moving(o)) continue;
-    const double extra = moving_allowance(o);
+    const double extra = moving_allowance(o, context_.scale);
     // The whole way to the waypoint, not only its end: it may pass right by a robot that stands
     // beside the robot now.
     for (double f : {0.25, 0.5, 0.75, 1.0}) {
@@ -427,7 +434,7 @@ PlanStep SwbfoPlanner::retreat(const Observation& obs) {
   while (waypoint_ > retreat_goal_ && distance(p, path_[waypoint_]) < params_.record_spacing) --waypoint_;
   PlanStep out;
   out.mode = "retreat";
-  out.max_speed = regulated_speed(obs, context_.max_speed);
+  out.max_speed = regulated_speed(obs, context_.scale);
   if (waypoint_ > retreat_goal_ || distance(p, path_[waypoint_]) >= params_.record_spacing) {
     // The path was free when the robot came; another robot may stand on it now. Wait for it,
     // and after wait_time end the retreat where the robot is.

@@ -12,9 +12,10 @@ namespace forage {
 
 namespace {
 
-// Loop tests of boundary following [m]: coming back within kLoopRadius of where following
-// began, heading the same way, after having been kLoopAway from it, closes a loop round the
-// followed boundary; a local minimum within kRevisitRadius of an earlier one is the same one.
+// Loop tests of boundary following, in body diameters: coming back within kLoopRadius of where
+// following began, heading the same way, after having been kLoopAway from it, closes a loop
+// round the followed boundary; a local minimum within kRevisitRadius of an earlier one is the
+// same one.
 constexpr double kLoopRadius = 1.5;
 constexpr double kLoopAway = 4.0;
 constexpr double kRevisitRadius = 2.0;
@@ -170,7 +171,7 @@ double graph_clearance(std::span<const SensedObstacle> obstacles, Vec2 p, std::u
 }
 
 std::vector<Endpoint> find_endpoints(const RangeScan& scan, std::span<const SensedObstacle> obstacles,
-                                     std::uint32_t robots_below) {
+                                     double body, std::uint32_t robots_below) {
   std::vector<Endpoint> out;
   const int n = scan.size();
   const double spacing = 2.0 * kPi / n;
@@ -179,10 +180,10 @@ std::vector<Endpoint> find_endpoints(const RangeScan& scan, std::span<const Sens
     const int near = scan.rho[i] < scan.rho[j] ? i : j;
     const int far = near == i ? j : i;
     const double rn = scan.rho[near], rf = scan.rho[far];
-    if (rf - rn < 0.2 || rn <= 0.0) continue;
+    if (rf - rn < 0.2 * body || rn <= 0.0) continue;
     if (scan.blocked(far)) {
       const Vec2 a = scan.point(near), b = scan.point(far);
-      const double tolerance = 0.05 + rf * spacing;
+      const double tolerance = 0.05 * body + rf * spacing;
       bool gap = false;
       for (const double f : {0.25, 0.5, 0.75}) {
         gap = gap || graph_clearance(obstacles, a + (b - a) * f, robots_below) - scan.inflation > tolerance;
@@ -236,7 +237,7 @@ void TangentBugPlanner::start_following(const Observation& obs, const RangeScan&
   // cycles motion to goal and following can make between a few local minima.
   FollowStart* seen = nullptr;
   for (FollowStart& f : starts_) {
-    if (distance(f.point, p) < kRevisitRadius && (seen == nullptr || distance(f.point, p) < distance(seen->point, p))) {
+    if (distance(f.point, p) < kRevisitRadius * context_.scale.body() && (seen == nullptr || distance(f.point, p) < distance(seen->point, p))) {
       seen = &f;
     }
   }
@@ -266,8 +267,9 @@ std::optional<PlanStep> TangentBugPlanner::follow(const Observation& obs, const 
   // d_followed, the least distance to the goal of the boundary itself (an island, or a pocket
   // whose mouth it sees from its start, is then left at its best point, not circled for ever).
   const double from_start = distance(p, follow_start_);
-  if (from_start > kLoopAway) away_from_start_ = true;
-  if (away_from_start_ && from_start < kLoopRadius && dot(heading_, follow_start_heading_) > 0.5) {
+  const double body = context_.scale.body();
+  if (from_start > kLoopAway * body) away_from_start_ = true;
+  if (away_from_start_ && from_start < kLoopRadius * body && dot(heading_, follow_start_heading_) > 0.5) {
     away_from_start_ = false;
     d_followed_ = d_boundary_;
   }
@@ -367,7 +369,7 @@ PlanStep TangentBugPlanner::step(const Observation& obs) {
   const Vec2 goal = obs.goal;
   const double goal_distance = distance(p, goal);
   PlanStep out;
-  out.max_speed = regulated_speed(obs, context_.max_speed);
+  out.max_speed = regulated_speed(obs, context_.scale);
   const double inflation = obs.robot_radius + params_.clearance;
   // Cut the rays where a grown obstacle could still be unsensed.
   const double range = std::max(obs.sensor_range - inflation, 1e-3);
@@ -378,7 +380,7 @@ PlanStep TangentBugPlanner::step(const Observation& obs) {
   const double spacing = 2.0 * kPi / rays;
   const int ahead = static_cast<int>(std::lround(wrap_angle(obs.pose.yaw - scan.first_angle) / spacing) + rays) % rays;
   const double free_ahead = scan.rho[static_cast<std::size_t>(ahead)];
-  out.max_speed = std::min(out.max_speed, context_.max_speed * std::clamp(free_ahead / 2.0, 0.15, 1.0));
+  out.max_speed = std::min(out.max_speed, context_.scale.max_speed * std::clamp(free_ahead / (2.0 * context_.scale.body()), 0.15, 1.0));
 
   if (mode_ == Mode::Leave) {
     // Towards the point seen closer to the goal than the boundary, until nearer than d_followed.
@@ -402,7 +404,7 @@ PlanStep TangentBugPlanner::step(const Observation& obs) {
   std::string_view mode = "goal";
   const bool goal_free = scan.rho[0] >= std::min(goal_distance, scan.range) - 1e-9;
   if (!goal_free) {
-    const std::vector<Endpoint> endpoints = find_endpoints(scan, obs.obstacles, yield_to());
+    const std::vector<Endpoint> endpoints = find_endpoints(scan, obs.obstacles, context_.scale.body(), yield_to());
     const Endpoint* best = nullptr;
     h = kInf;
     for (const Endpoint& e : endpoints) {

@@ -724,8 +724,8 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
     cairo_set_dash(cr, dash.data(), 2, 0.0);
     set_colour(cr, kGoal);
     cairo_set_line_width(cr, 1.5 * u);
-    cairo_move_to(cr, a.left, a.py(run.scenario.sim.goal_tolerance));
-    cairo_line_to(cr, a.right(), a.py(run.scenario.sim.goal_tolerance));
+    cairo_move_to(cr, a.left, a.py(run.scenario.goal_tolerance()));
+    cairo_line_to(cr, a.right(), a.py(run.scenario.goal_tolerance()));
     cairo_stroke(cr);
     // The moments a virtual obstacle was created.
     const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
@@ -788,7 +788,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
 
   std::vector<LegendRow> keys;
   if (!heading) {
-    keys.push_back({fmt::format("goal tolerance {:g} m", run.scenario.sim.goal_tolerance), [u](cairo_t* c, Vec2 p) {
+    keys.push_back({fmt::format("goal tolerance {:g} m", run.scenario.goal_tolerance()), [u](cairo_t* c, Vec2 p) {
                       const std::array<double, 2> dash = {8.0 * u, 5.0 * u};
                       cairo_set_dash(c, dash.data(), 2, 0.0);
                       set_colour(c, kGoal);

@@ -395,7 +395,7 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
     r.only(sim, kSimKeys);
     read_number(r, sim, "dt", &s.sim.dt);
     read_number(r, sim, "max_time", &s.sim.max_time);
-    read_number(r, sim, "goal_tolerance", &s.sim.goal_tolerance);
+    if (auto tol = sim.get("goal_tolerance")) s.sim.goal_tolerance = r.number(*tol);
     if (auto seed = sim.get("seed")) s.sim.seed = r.non_negative_integer(*seed);
   }
   return s;

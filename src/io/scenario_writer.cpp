@@ -160,7 +160,7 @@ std::string scenario_yaml(const Scenario& s) {
     Section sim(e, "sim");
     sim.number("dt", s.sim.dt, d.dt);
     sim.number("max_time", s.sim.max_time, d.max_time);
-    sim.number("goal_tolerance", s.sim.goal_tolerance, d.goal_tolerance);
+    if (s.sim.goal_tolerance) sim.key("goal_tolerance") << num(*s.sim.goal_tolerance);
     if (s.sim.seed != d.seed) sim.key("seed") << std::to_string(s.sim.seed);
   }
   e << YAML::EndMap;

@@ -645,7 +645,8 @@ robots: [{name: r1, start: [1, 1]}]
   EXPECT_EQ(s.swarm.latency, 0.0);
   EXPECT_EQ(s.sim.dt, 0.05);
   EXPECT_EQ(s.sim.max_time, 600.0);
-  EXPECT_EQ(s.sim.goal_tolerance, 2.0);
+  EXPECT_FALSE(s.sim.goal_tolerance.has_value());
+  EXPECT_EQ(s.goal_tolerance(), 2.0);  // 4 radii of the default 0.5 m robot
   EXPECT_EQ(s.sim.seed, 1u);
   EXPECT_DOUBLE_EQ(s.yaw_of(0), std::atan2(8.0, 8.0));
 }

@@ -120,7 +120,7 @@ TEST(OptimalPath, MovingObstaclesAreIgnored) {
 TEST(OptimalPath, OptimalLengthStopsAtTheGoalTolerance) {
   Scenario s = test::thesis("s1-one-moving");
   const double straight = distance(s.robots[0].start, s.goal_of(0));
-  EXPECT_NEAR(*optimal_length(s, 0), straight - s.sim.goal_tolerance, 1e-9);
+  EXPECT_NEAR(*optimal_length(s, 0), straight - s.goal_tolerance(), 1e-9);
   const OptimalPath bend{.length = 20.0, .points = {{0, 0}, {10, 0}, {10, 10}}};
   EXPECT_NEAR(length_to_goal_disc(bend, 2.0), 18.0, 1e-12);
   EXPECT_NEAR(length_to_goal_disc(bend, 10.5), 10.0 - std::sqrt(10.5 * 10.5 - 100.0), 1e-12);

@@ -74,7 +74,7 @@ TEST(Bfo, ErrorsAreCostAndDistanceDifferences) {  // eqs. 4.5-4.6
   OneDisc w({0.0, 0.0}, {0.0, 10.0}, Circle{{5.0, 0.0}, 1.0});
   const BfoParams p;
   const Vec2 cands[] = {{0.0, 1.0}, {0.0, -1.0}};
-  const auto scored = bfo_score(cands, w.obs, p);
+  const auto scored = bfo_score(cands, w.obs, p, Scale{});
   ASSERT_EQ(scored.size(), 2u);
   EXPECT_NEAR(scored[0].e_d, 9.0 - 10.0, kTol);
   EXPECT_NEAR(scored[1].e_d, 11.0 - 10.0, kTol);
@@ -99,7 +99,7 @@ TEST(Bfo, NeverChoosesACandidateThatBringsTheBodyIntoAnObstacle) {
   const BfoParams p;
   Rng rng(1);
   const auto cands = bfo_candidates({0.0, 0.0}, p.step, 400, rng);
-  for (const ScoredCandidate& c : bfo_score(cands, w.obs, p)) {
+  for (const ScoredCandidate& c : bfo_score(cands, w.obs, p, Scale{})) {
     if (c.safe) {
       EXPECT_GE(distance(c.point, {0.0, 2.7}) - 1.0, w.obs.robot_radius + p.margin - 1e-12);
     }

@@ -87,7 +87,7 @@ TEST(TangentBug, ADiscAheadHasTwoEndpointsAtItsTangents) {
   const Shape disc = Circle{{0.0, 8.0}, 2.0};
   const SensedObstacle obstacles[] = {sensed(disc)};
   const RangeScan scan = range_scan({0.0, 0.0}, obstacles, 1.25, 360, 14.0, kPi / 2);
-  const std::vector<Endpoint> e = find_endpoints(scan, obstacles);
+  const std::vector<Endpoint> e = find_endpoints(scan, obstacles, 1.0);
   ASSERT_EQ(e.size(), 2u);
   const double tangent = std::asin(3.25 / 8.0);
   for (const Endpoint& p : e) {
@@ -108,7 +108,7 @@ TEST(TangentBug, AWallSeenAtAGrazingAngleIsOneSurface) {
   const Shape wall = Wall{{{-40.0, 5.0}, {40.0, 5.0}}, 1.0};
   const SensedObstacle obstacles[] = {sensed(wall)};
   const RangeScan scan = range_scan({0.0, 0.0}, obstacles, 1.25, 360, 13.75, kPi / 2);
-  const std::vector<Endpoint> e = find_endpoints(scan, obstacles);
+  const std::vector<Endpoint> e = find_endpoints(scan, obstacles, 1.0);
   ASSERT_EQ(e.size(), 2u);
   for (const Endpoint& p : e) EXPECT_NEAR(std::abs(p.point.x), std::sqrt(13.75 * 13.75 - 3.25 * 3.25), 0.6);
 }
@@ -119,7 +119,7 @@ TEST(TangentBug, AGapBetweenTwoDiscsShowsItsEdges) {
   const Shape left = Circle{{-4.0, 8.0}, 2.0}, right = Circle{{4.0, 8.0}, 2.0};
   const SensedObstacle obstacles[] = {sensed(left, 0), sensed(right, 1)};
   const RangeScan scan = range_scan({0.0, 0.0}, obstacles, 1.25, 360, 14.0, kPi / 2);
-  const std::vector<Endpoint> e = find_endpoints(scan, obstacles);
+  const std::vector<Endpoint> e = find_endpoints(scan, obstacles, 1.0);
   ASSERT_EQ(e.size(), 4u);
   int inner = 0;
   for (const Endpoint& p : e) {

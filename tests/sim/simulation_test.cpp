@@ -97,7 +97,7 @@ TEST(Simulation, SummaryAgreesWithTheSamples) {
   }
   EXPECT_NEAR(sum.robots[0].path_length, length, 1e-9);
   EXPECT_EQ(sum.robots[0].status == RobotStatus::Reached,
-            distance(samples.back().pose.position, t.robots[0].goal) <= s.sim.goal_tolerance);
+            distance(samples.back().pose.position, t.robots[0].goal) <= s.goal_tolerance());
   EXPECT_GT(sum.robots[0].min_clearance, 0.0);
 }
 

@@ -23,20 +23,25 @@ namespace forage {
 
 struct ApfParams {
   double k_att = 1.0;            ///< attractive gain [force per m], > 0; only k_rep/k_att shapes the path
-  double k_rep = 100.0;          ///< repulsive gain [force m^2], > 0; larger keeps the robot further off
-  double d0 = 5.0;               ///< influence distance of an obstacle [m], > 0; larger reacts earlier
-  double step = 1.0;             ///< lookahead of the target along the force [m], > 0
-  double stuck_window = 10.0;    ///< time over which progress is measured [s], > 0
-  double stuck_distance = 1.0;   ///< net displacement below which the robot is stuck [m], >= 0
+  double k_rep = 100.0;          ///< repulsive gain [force m^3], > 0; default 100·(2·radius)^4 (the balance k_att·D = k_rep/rho^3 scales as a length^4); larger keeps the robot further off
+  double d0 = 5.0;               ///< influence distance of an obstacle [m], > 0; default 5 body diameters, at most the sensor range; larger reacts earlier
+  double step = 1.0;             ///< lookahead of the target along the force [m], > 0; default one body diameter
+  double stuck_window = 10.0;    ///< time over which progress is measured [s], > 0; default 20 body times
+  double stuck_distance = 1.0;   ///< net displacement below which the robot is stuck [m], >= 0; default one body diameter
 };
 
 inline constexpr ParamSpec<ApfParams> kApfParamTable[] = {
-    {"k_att", &ApfParams::k_att, 0.0, kNoLimit, true},
-    {"k_rep", &ApfParams::k_rep, 0.0, kNoLimit, true},
-    {"d0", &ApfParams::d0, 0.0, kNoLimit, true},
-    {"step", &ApfParams::step, 0.0, kNoLimit, true},
-    {"stuck_window", &ApfParams::stuck_window, 0.0, 3600.0, true},
-    {"stuck_distance", &ApfParams::stuck_distance, 0.0, kNoLimit, false},
+    {"k_att", &ApfParams::k_att, 0.0, kNoLimit, true, "force/m", "attractive gain"},
+    {"k_rep", &ApfParams::k_rep, 0.0, kNoLimit, true, "force m^3", "repulsive gain", "100·(2·radius)^4",
+     [](const Scale& s) { return 100.0 * s.body() * s.body() * s.body() * s.body(); }},
+    {"d0", &ApfParams::d0, 0.0, kNoLimit, true, "m", "influence distance of an obstacle",
+     "min(5·(2·radius), sensor.range)", [](const Scale& s) { return std::min(5.0 * s.body(), s.sensor_range); }},
+    {"step", &ApfParams::step, 0.0, kNoLimit, true, "m", "lookahead of the target along the force", "2·radius",
+     [](const Scale& s) { return s.body(); }},
+    {"stuck_window", &ApfParams::stuck_window, 0.0, 3600.0, true, "s", "time over which progress is measured",
+     "20·(2·radius) / max_wheel_speed", [](const Scale& s) { return 20.0 * s.body_time(); }},
+    {"stuck_distance", &ApfParams::stuck_distance, 0.0, kNoLimit, false, "m",
+     "net displacement below which the robot is stuck", "2·radius", [](const Scale& s) { return s.body(); }},
 };
 
 /// Eq. 3.4: the attractive force at q.

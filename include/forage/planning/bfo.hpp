@@ -37,26 +37,31 @@ namespace forage {
 
 struct BfoParams {
   double bacteria = 100;       ///< candidates per planning step [-], 1..10000; more samples the circle finer, costs linearly
-  double step = 1.0;           ///< chemotactic step, the candidate circle's radius [m], > 0; larger is faster but coarser near obstacles
+  double step = 1.0;           ///< chemotactic step, the candidate circle's radius [m], > 0; default one body diameter; larger is faster but coarser near obstacles
   double h_obstacle = 1.0;     ///< H_o, height of an obstacle's Gaussian [-], > 0
-  double w_obstacle = 0.08;    ///< W_o, width parameter of an obstacle's Gaussian [1/m^2], > 0; smaller reacts from further away and closes wider gaps
+  double w_obstacle = 0.08;    ///< W_o, width parameter of an obstacle's Gaussian [1/m^2], > 0; default 0.08 / body diameter^2 (1/e at 3.5 diameters); smaller reacts from further away and closes wider gaps
   double h_goal = 10.0;        ///< H_g, depth of the goal's Gaussian [-], > 0; larger pulls harder through gaps
-  double w_goal = 5e-5;        ///< W_g, width parameter of the goal's Gaussian [1/m^2], > 0; its pull 2·H_g·W_g·D·exp(-W_g·D²) peaks at D = 1/sqrt(2·W_g) (100 m); keep W_g·D² well below 700
-  double margin = 0.5;         ///< clearance kept between body and obstacles [m], >= 0
+  double w_goal = 5e-5;        ///< W_g, width parameter of the goal's Gaussian [1/m^2], > 0; default 5e-5 / body diameter^2: its pull 2·H_g·W_g·D·exp(-W_g·D²) peaks at D = 1/sqrt(2·W_g) = 100 diameters; keep W_g·D² well below 700
+  double margin = 0.5;         ///< clearance kept between body and obstacles [m], >= 0; default one radius
   double patience = 5;         ///< consecutive empty planning attempts before a trap is declared [-], >= 1
-  double wait_time = 10.0;     ///< how long to wait for a moving obstacle that blocks the way [s], >= 0
+  double wait_time = 10.0;     ///< how long to wait for a moving obstacle that blocks the way [s], >= 0; default 20 body times (diameter / top speed)
 };
 
 inline constexpr ParamSpec<BfoParams> kBfoParamTable[] = {
-    {"bacteria", &BfoParams::bacteria, 1.0, 10000.0},
-    {"step", &BfoParams::step, 0.0, kNoLimit, true},
-    {"h_obstacle", &BfoParams::h_obstacle, 0.0, kNoLimit, true},
-    {"w_obstacle", &BfoParams::w_obstacle, 0.0, kNoLimit, true},
-    {"h_goal", &BfoParams::h_goal, 0.0, kNoLimit, true},
-    {"w_goal", &BfoParams::w_goal, 0.0, kNoLimit, true},
-    {"margin", &BfoParams::margin, 0.0, kNoLimit},
-    {"patience", &BfoParams::patience, 1.0, 1e6},
-    {"wait_time", &BfoParams::wait_time, 0.0, 1e6},
+    {"bacteria", &BfoParams::bacteria, 1.0, 10000.0, false, "-", "candidates per planning step"},
+    {"step", &BfoParams::step, 0.0, kNoLimit, true, "m", "chemotactic step, the candidate circle's radius",
+     "2·radius", [](const Scale& s) { return s.body(); }},
+    {"h_obstacle", &BfoParams::h_obstacle, 0.0, kNoLimit, true, "-", "height of an obstacle's Gaussian"},
+    {"w_obstacle", &BfoParams::w_obstacle, 0.0, kNoLimit, true, "1/m^2", "width parameter of an obstacle's Gaussian",
+     "0.08 / (2·radius)^2", [](const Scale& s) { return 0.08 / (s.body() * s.body()); }},
+    {"h_goal", &BfoParams::h_goal, 0.0, kNoLimit, true, "-", "depth of the goal's Gaussian"},
+    {"w_goal", &BfoParams::w_goal, 0.0, kNoLimit, true, "1/m^2", "width parameter of the goal's Gaussian",
+     "5e-5 / (2·radius)^2", [](const Scale& s) { return 5e-5 / (s.body() * s.body()); }},
+    {"margin", &BfoParams::margin, 0.0, kNoLimit, false, "m", "clearance kept between body and obstacles",
+     "radius", [](const Scale& s) { return s.radius; }},
+    {"patience", &BfoParams::patience, 1.0, 1e6, false, "-", "empty planning attempts before a trap"},
+    {"wait_time", &BfoParams::wait_time, 0.0, 1e6, false, "s", "wait for a moving obstacle in the way",
+     "20·(2·radius) / max_wheel_speed", [](const Scale& s) { return 20.0 * s.body_time(); }},
 };
 
 /// Eqs. 4.2-4.3: one obstacle's repulsion at surface distance d [m] (d < 0, inside, counts as 0).
@@ -78,27 +83,28 @@ struct ScoredCandidate {
 
 /// Scores candidates against the observation.
 std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
-                                       const BfoParams& params);
+                                       const BfoParams& params, const Scale& scale);
 
 /// The selection rule: the safe candidate with e_J < 0 (or a flat e_J = 0) and e_d < 0 that
 /// has the smallest e_d; none when no candidate is admissible.
 std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored);
 
 /// The extra clearance kept from a moving obstacle (another robot, say): the distance it covers
-/// in 0.5 s, while the robot drives to a candidate [m].
-double moving_allowance(const SensedObstacle& o);
+/// in one body time (diameter / top speed: 0.5 s for the reference robot), about the time the
+/// robot takes to drive to a candidate [m].
+double moving_allowance(const SensedObstacle& o, const Scale& scale);
 
 /// True when a sensed moving obstacle (another robot, say) is within reach of the candidate
-/// circle: then an empty plan may only mean "wait".
-bool blocked_by_moving(const Observation& obs, double step, double margin);
+/// circle, or a body diameter beyond it: then an empty plan may only mean "wait".
+bool blocked_by_moving(const Observation& obs, double step, double margin, const Scale& scale);
 
 /// A speed cap from the body's clearance to what it senses (Nav2 RPP's proximity regulation):
-/// top speed beyond 1 m, down to 15% of it at contact. Slower near obstacles, the turn towards a
-/// new target sweeps the body less far sideways. max_speed [m/s].
-double regulated_speed(const Observation& obs, double max_speed);
+/// top speed beyond one body diameter, down to 15% of it at contact. Slower near obstacles, the
+/// turn towards a new target sweeps the body less far sideways [m/s].
+double regulated_speed(const Observation& obs, const Scale& scale);
 
 /// One BFO foraging decision, shared by `bfo` and `swbfo`: samples, scores and selects.
-std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, Rng& rng);
+std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, const Scale& scale, Rng& rng);
 
 /// The foraging loop that `bfo` and `swbfo` share: it keeps its target until the robot is
 /// within half a step of it (or the target is no longer safe), then plans anew; with nothing
@@ -106,7 +112,7 @@ std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, 
 /// reports a trap after `patience` consecutive empty attempts.
 class Forager {
  public:
-  Forager(const BfoParams& params, std::uint64_t seed, double max_speed);
+  Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale);
   /// Picks the next target, or none when nothing is admissible (bfo_forage, for `bfo`).
   using Chooser = std::function<std::optional<Vec2>(Rng&)>;
   /// The step towards the next target; trapped is set with a hold when a trap is declared.
@@ -119,7 +125,7 @@ class Forager {
  private:
   BfoParams params_;
   Rng rng_;
-  double max_speed_;
+  Scale scale_;
   std::optional<Vec2> target_;
   int empty_attempts_ = 0;
   double blocked_since_ = -1.0;

@@ -21,17 +21,21 @@
 namespace forage {
 
 struct Bug2Params {
-  double step = 1.0;              ///< lookahead of the target [m], > 0
-  double follow_distance = 1.5;   ///< clearance kept from the followed boundary [m], > 0
-  double leave_tolerance = 0.5;   ///< distance to the m-line that counts as on it [m], > 0
-  double follow_gain = 1.0;       ///< how hard the robot steers back to follow_distance [1/m], > 0
+  double step = 1.0;              ///< lookahead of the target [m], > 0; default one body diameter
+  double follow_distance = 1.5;   ///< clearance kept from the followed boundary [m], > 0; default 1.5 body diameters
+  double leave_tolerance = 0.5;   ///< distance to the m-line that counts as on it [m], > 0; default one radius
+  double follow_gain = 1.0;       ///< how hard the robot steers back to follow_distance [1/m], > 0; default 1 / body diameter
 };
 
 inline constexpr ParamSpec<Bug2Params> kBug2ParamTable[] = {
-    {"step", &Bug2Params::step, 0.0, kNoLimit, true},
-    {"follow_distance", &Bug2Params::follow_distance, 0.0, kNoLimit, true},
-    {"leave_tolerance", &Bug2Params::leave_tolerance, 0.0, kNoLimit, true},
-    {"follow_gain", &Bug2Params::follow_gain, 0.0, kNoLimit, true},
+    {"step", &Bug2Params::step, 0.0, kNoLimit, true, "m", "lookahead of the target", "2·radius",
+     [](const Scale& s) { return s.body(); }},
+    {"follow_distance", &Bug2Params::follow_distance, 0.0, kNoLimit, true, "m",
+     "clearance kept from the followed boundary", "1.5·(2·radius)", [](const Scale& s) { return 1.5 * s.body(); }},
+    {"leave_tolerance", &Bug2Params::leave_tolerance, 0.0, kNoLimit, true, "m",
+     "distance to the m-line that counts as on it", "radius", [](const Scale& s) { return s.radius; }},
+    {"follow_gain", &Bug2Params::follow_gain, 0.0, kNoLimit, true, "1/m", "steering gain back to follow_distance",
+     "1 / (2·radius)", [](const Scale& s) { return 1.0 / s.body(); }},
 };
 
 /// Distance from p to the segment [a, b] (the m-line).

@@ -1,16 +1,21 @@
 #pragma once
 // Reading a planner's *Params struct from the name/value pairs of a PlannerConfig, with one
-// table per planner that names each key, its member and its admissible range. Unknown keys and
-// out-of-range values throw InputError naming "planner.<key>".
+// table per planner that names each key, its member, unit and admissible range, and, for a
+// length, a time or a speed, the rule that derives its default from the robot and its sensor
+// (planning/scale.hpp). Unknown keys and out-of-range values throw InputError naming
+// "planner.<key>".
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "forage/error.hpp"
+#include "forage/planning/scale.hpp"
 #include "forage/world/scenario.hpp"
 
 namespace forage {
@@ -18,13 +23,30 @@ namespace forage {
 /// The upper end of a range that has none.
 inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
+/// The scale of a scenario's robots.
+inline Scale scale_of(const Scenario& s) {
+  return {.radius = s.robot.radius,
+          .wheel_base = s.robot.wheel_base,
+          .max_speed = s.robot.max_wheel_speed,
+          .max_accel = s.robot.max_wheel_accel,
+          .sensor_range = s.sensor.range,
+          .dt = s.sim.dt};
+}
+
+/// A default derived from the scale.
+using DeriveRule = double (*)(const Scale&);
+
 template <class P>
 struct ParamSpec {
   std::string_view key;
   double P::*member;
-  double lo;             ///< smallest admissible value
-  double hi;             ///< largest admissible value
-  bool lo_open = false;  ///< true: the value must be > lo rather than >= lo
+  double lo;                     ///< smallest admissible value
+  double hi;                     ///< largest admissible value
+  bool lo_open = false;          ///< true: the value must be > lo rather than >= lo
+  std::string_view unit = "-";   ///< SI unit of the value ("-": none)
+  std::string_view doc = "";     ///< what it is, in a few words
+  std::string_view rule = "";    ///< the derivation of the default, as the docs state it ("" = a fixed default)
+  DeriveRule derive = nullptr;   ///< the default from the scale; none = the struct's own default
 };
 
 /// A derived planner's table: its base's entries (their members converted to the derived
@@ -33,15 +55,33 @@ template <class D, class B, std::size_t N, std::size_t M>
 constexpr std::array<ParamSpec<D>, N + M> extend_table(const ParamSpec<B> (&base)[N], const ParamSpec<D> (&extra)[M]) {
   std::array<ParamSpec<D>, N + M> out{};
   for (std::size_t i = 0; i < N; ++i) {
-    out[i] = {base[i].key, static_cast<double D::*>(base[i].member), base[i].lo, base[i].hi, base[i].lo_open};
+    const ParamSpec<B>& b = base[i];
+    out[i] = {b.key, static_cast<double D::*>(b.member), b.lo, b.hi, b.lo_open, b.unit, b.doc, b.rule, b.derive};
   }
   for (std::size_t j = 0; j < M; ++j) out[N + j] = extra[j];
   return out;
 }
 
+/// A number as a message shows it: shortest round-trip form, no run of zeros.
+inline std::string param_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+/// The defaults of a planner for a robot: the struct's own, with every derived one resolved.
 template <class P>
-P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table) {
+P default_params(std::span<const ParamSpec<P>> table, const Scale& scale) {
   P params{};
+  for (const auto& s : table) {
+    if (s.derive != nullptr) params.*(s.member) = s.derive(scale);
+  }
+  return params;
+}
+
+template <class P>
+P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table, const Scale& scale = {}) {
+  P params = default_params(table, scale);
   for (const auto& [key, value] : config.params) {
     if (key == "name") continue;
     const ParamSpec<P>* spec = nullptr;
@@ -58,19 +98,40 @@ P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table) 
     if (!std::isfinite(value)) throw InputError(field, "must be a finite number");
     const bool low = spec->lo_open ? !(value > spec->lo) : value < spec->lo;
     if (low || value > spec->hi) {
-      auto num = [](double v) {
-        std::string s = std::to_string(v);
-        s.erase(s.find_last_not_of('0') + 1);
-        if (!s.empty() && s.back() == '.') s.pop_back();
-        return s;
-      };
-      throw InputError(field, "must be " + std::string(spec->lo_open ? "> " : ">= ") + num(spec->lo) +
-                                  (std::isinf(spec->hi) ? "" : " and <= " + num(spec->hi)) + ", got " +
-                                  num(value));
+      throw InputError(field, "must be " + std::string(spec->lo_open ? "> " : ">= ") + param_number(spec->lo) +
+                                  (std::isinf(spec->hi) ? "" : " and <= " + param_number(spec->hi)) + ", got " +
+                                  param_number(value));
     }
     params.*(spec->member) = value;
   }
   return params;
+}
+
+/// One parameter of a planner as `forage params` lists it, its default resolved for a robot.
+struct ParamInfo {
+  std::string key;
+  std::string unit;
+  double lo = 0.0;
+  double hi = kNoLimit;
+  bool lo_open = false;
+  std::string doc;
+  std::string rule;      ///< "" for a fixed default
+  double value = 0.0;    ///< the default for the scale asked for, or the value given
+  bool given = false;    ///< value came from the planner's configuration, not its default
+};
+
+template <class P>
+std::vector<ParamInfo> describe_params(std::span<const ParamSpec<P>> table, const PlannerConfig& config,
+                                       const Scale& scale) {
+  const P resolved = read_params(config, table, scale);
+  std::vector<ParamInfo> out;
+  for (const auto& s : table) {
+    bool given = false;
+    for (const auto& kv : config.params) given = given || kv.first == s.key;
+    out.push_back({std::string(s.key), std::string(s.unit), s.lo, s.hi, s.lo_open, std::string(s.doc),
+                   std::string(s.rule), resolved.*(s.member), given});
+  }
+  return out;
 }
 
 }  // namespace forage

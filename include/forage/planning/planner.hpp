@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "forage/planning/scale.hpp"
 #include "forage/sensing/observation.hpp"
 
 namespace forage {
@@ -32,10 +33,7 @@ struct PlanStep {
 /// Everything a planner is built from besides its parameters.
 struct PlannerContext {
   std::uint32_t robot_index = 0;
-  double robot_radius = 0.5;      ///< [m]
-  double max_speed = 2.0;         ///< robot top speed [m/s]
-  double max_accel = 2.0;         ///< robot wheel acceleration limit [m/s^2]
-  double dt = 0.05;               ///< tick [s]
+  Scale scale;                    ///< the robot, its sensor and the tick, which defaults derive from
   std::uint64_t seed = 1;         ///< already mixed with the robot index
   Aabb bounds{{-1e3, -1e3}, {1e3, 1e3}};  ///< the arena, which robots may not leave [m]
 };

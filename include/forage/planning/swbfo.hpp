@@ -39,25 +39,32 @@
 namespace forage {
 
 struct SwbfoParams : BfoParams {
-  double dis = 10.0;                ///< retreat distance from the trap point along the path [m], > 0; longer escapes deeper pockets per trap
-  double vo_radius = 5.0;           ///< radius of a virtual obstacle [m], > 0; larger fills a pocket in fewer traps but may close real gaps
-  double progress_window = 60.0;    ///< time within which the distance to the goal must improve [s], > 0
-  double progress_distance = 1.0;   ///< improvement that counts as progress [m], >= 0
-  double record_spacing = 0.5;      ///< spacing of the recorded path [m], > 0
+  double dis = 10.0;                ///< retreat distance from the trap point along the path [m], > 0; default 10 body diameters; longer escapes deeper pockets per trap
+  double vo_radius = 5.0;           ///< radius of a virtual obstacle [m], > 0; default 5 body diameters; larger fills a pocket in fewer traps but may close real gaps
+  double progress_window = 60.0;    ///< time within which the distance to the goal must improve [s], > 0; default 120 body times
+  double progress_distance = 1.0;   ///< improvement that counts as progress [m], >= 0; default one body diameter
+  double record_spacing = 0.5;      ///< spacing of the recorded path [m], > 0; default one radius
   double memory = 1;                ///< 1: map what is sensed and forage down its field; 0: the thesis's method alone
-  double map_resolution = 0.5;      ///< cell size of the memory map [m], 0.05..10; finer resolves narrower gaps, costs quadratically
+  double map_resolution = 0.5;      ///< cell size of the memory map [m], 0.05..10; default one radius; finer resolves narrower gaps, costs quadratically
   double unknown_cost = 2.0;        ///< cost of a metre of ground never seen, against 1 for ground seen free [-], >= 1; 1 is the plain free-space assumption, more follows the ways the swarm knows
 };
 
 inline constexpr ParamSpec<SwbfoParams> kSwbfoOwnParams[] = {
-    {"dis", &SwbfoParams::dis, 0.0, kNoLimit, true},
-    {"vo_radius", &SwbfoParams::vo_radius, 0.0, kNoLimit, true},
-    {"progress_window", &SwbfoParams::progress_window, 0.0, 1e6, true},
-    {"progress_distance", &SwbfoParams::progress_distance, 0.0, kNoLimit},
-    {"record_spacing", &SwbfoParams::record_spacing, 0.0, kNoLimit, true},
-    {"memory", &SwbfoParams::memory, 0.0, 1.0},
-    {"map_resolution", &SwbfoParams::map_resolution, 0.05, 10.0},
-    {"unknown_cost", &SwbfoParams::unknown_cost, 1.0, 1e3},
+    {"dis", &SwbfoParams::dis, 0.0, kNoLimit, true, "m", "retreat distance from the trap point (memory 0)",
+     "10·(2·radius)", [](const Scale& s) { return 10.0 * s.body(); }},
+    {"vo_radius", &SwbfoParams::vo_radius, 0.0, kNoLimit, true, "m", "radius of a virtual obstacle",
+     "5·(2·radius)", [](const Scale& s) { return 5.0 * s.body(); }},
+    {"progress_window", &SwbfoParams::progress_window, 0.0, 1e6, true, "s",
+     "time within which the distance to the goal must improve", "120·(2·radius) / max_wheel_speed",
+     [](const Scale& s) { return 120.0 * s.body_time(); }},
+    {"progress_distance", &SwbfoParams::progress_distance, 0.0, kNoLimit, false, "m",
+     "improvement that counts as progress", "2·radius", [](const Scale& s) { return s.body(); }},
+    {"record_spacing", &SwbfoParams::record_spacing, 0.0, kNoLimit, true, "m", "spacing of the recorded path",
+     "radius", [](const Scale& s) { return s.radius; }},
+    {"memory", &SwbfoParams::memory, 0.0, 1.0, false, "-", "1: map and descend its field; 0: the thesis's method"},
+    {"map_resolution", &SwbfoParams::map_resolution, 0.05, 10.0, false, "m", "cell size of the memory map",
+     "radius, within 0.05..10", [](const Scale& s) { return std::clamp(s.radius, 0.05, 10.0); }},
+    {"unknown_cost", &SwbfoParams::unknown_cost, 1.0, 1e3, false, "-", "cost of unseen ground against seen free ground"},
 };
 inline constexpr auto kSwbfoParamTable = extend_table<SwbfoParams>(kBfoParamTable, kSwbfoOwnParams);
 

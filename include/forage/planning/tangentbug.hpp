@@ -39,27 +39,38 @@
 namespace forage {
 
 struct TangentBugParams {
-  double step = 1.0;             ///< lookahead of the target [m], > 0
-  /// Margin of the tangent graph beyond the robot's radius [m], > 0. Larger passes obstacles
-  /// wider; gaps narrower than 2 (radius + clearance) are closed to the graph. Below follow_distance.
+  double step = 1.0;             ///< lookahead of the target [m], > 0; default one body diameter
+  /// Margin of the tangent graph beyond the robot's radius [m], > 0; default 0.75 body
+  /// diameters. Larger passes obstacles wider; gaps narrower than 2 (radius + clearance) are
+  /// closed to the graph. Below follow_distance.
   double clearance = 0.75;
-  double follow_distance = 1.5;  ///< clearance kept from the followed boundary [m], > 0
-  double follow_gain = 1.0;      ///< how hard the robot steers back to follow_distance [1/m], > 0
+  double follow_distance = 1.5;  ///< clearance kept from the followed boundary [m], > 0; default 1.5 body diameters
+  double follow_gain = 1.0;      ///< how hard the robot steers back to follow_distance [1/m], > 0; default 1 / body diameter
   double rays = 360;             ///< rays of the range scan, 8..3600 (rounded); more resolves smaller gaps, costs more
   /// Rise of the heuristic distance over its least value that counts as a local minimum [m],
-  /// >= 0. Larger rides out the scan's quantisation; smaller follows sooner.
+  /// >= 0; default a quarter body diameter. Larger rides out the scan's quantisation; smaller
+  /// follows sooner.
   double min_tolerance = 0.25;
-  double leave_tolerance = 0.25;  ///< d_reach must be this much below d_followed to leave [m], >= 0
+  double leave_tolerance = 0.25;  ///< d_reach must be this much below d_followed to leave [m], >= 0; default a quarter body diameter
 };
 
 inline constexpr ParamSpec<TangentBugParams> kTangentBugParamTable[] = {
-    {"step", &TangentBugParams::step, 0.0, kNoLimit, true},
-    {"clearance", &TangentBugParams::clearance, 0.0, kNoLimit, true},
-    {"follow_distance", &TangentBugParams::follow_distance, 0.0, kNoLimit, true},
-    {"follow_gain", &TangentBugParams::follow_gain, 0.0, kNoLimit, true},
-    {"rays", &TangentBugParams::rays, 8.0, 3600.0},
-    {"min_tolerance", &TangentBugParams::min_tolerance, 0.0, kNoLimit},
-    {"leave_tolerance", &TangentBugParams::leave_tolerance, 0.0, kNoLimit},
+    {"step", &TangentBugParams::step, 0.0, kNoLimit, true, "m", "lookahead of the target", "2·radius",
+     [](const Scale& s) { return s.body(); }},
+    {"clearance", &TangentBugParams::clearance, 0.0, kNoLimit, true, "m",
+     "margin of the tangent graph beyond the radius", "0.75·(2·radius)",
+     [](const Scale& s) { return 0.75 * s.body(); }},
+    {"follow_distance", &TangentBugParams::follow_distance, 0.0, kNoLimit, true, "m",
+     "clearance kept from the followed boundary", "1.5·(2·radius)", [](const Scale& s) { return 1.5 * s.body(); }},
+    {"follow_gain", &TangentBugParams::follow_gain, 0.0, kNoLimit, true, "1/m",
+     "steering gain back to follow_distance", "1 / (2·radius)", [](const Scale& s) { return 1.0 / s.body(); }},
+    {"rays", &TangentBugParams::rays, 8.0, 3600.0, false, "-", "rays of the range scan"},
+    {"min_tolerance", &TangentBugParams::min_tolerance, 0.0, kNoLimit, false, "m",
+     "rise of the heuristic that counts as a local minimum", "0.25·(2·radius)",
+     [](const Scale& s) { return 0.25 * s.body(); }},
+    {"leave_tolerance", &TangentBugParams::leave_tolerance, 0.0, kNoLimit, false, "m",
+     "how far d_reach must be below d_followed to leave", "0.25·(2·radius)",
+     [](const Scale& s) { return 0.25 * s.body(); }},
 };
 
 /// A circle of `radius` swept along the segment [a, b] (a == b: a circle): every obstacle
@@ -116,12 +127,12 @@ struct Endpoint {
 /// The signed distance from p to the nearest of the graph's obstacles [m].
 double graph_clearance(std::span<const SensedObstacle> obstacles, Vec2 p, std::uint32_t robots_below = 0);
 
-/// The endpoints of a scan. Neighbouring rays are continuous when they differ by less than
-/// 0.2 m, or when both hit and the chord between their hits stays on the grown obstacles (no
-/// sample of it more than 0.05 m + the rays' spacing outside): a flat wall seen at a grazing
-/// angle is one surface, not a row of gaps.
+/// The endpoints of a scan. Neighbouring rays are continuous when they differ by less than a
+/// fifth of `body` (the robot's diameter [m]), or when both hit and the chord between their
+/// hits stays on the grown obstacles (no sample of it more than body / 20 + the rays' spacing
+/// outside): a flat wall seen at a grazing angle is one surface, not a row of gaps.
 std::vector<Endpoint> find_endpoints(const RangeScan& scan, std::span<const SensedObstacle> obstacles,
-                                     std::uint32_t robots_below = 0);
+                                     double body, std::uint32_t robots_below = 0);
 
 /// TangentBug's heuristic distance d(x, O) + d(O, goal).
 double heuristic_distance(Vec2 x, Vec2 o, Vec2 goal);

@@ -28,7 +28,9 @@ struct SwarmParams {
 struct SimParams {
   double dt = 0.05;             ///< fixed time step [s], > 0
   double max_time = 600.0;      ///< a robot still running then ends with timeout [s], > 0
-  double goal_tolerance = 2.0;  ///< reaching within this distance of the goal ends a run [m], > 0
+  /// Reaching within this distance of the goal ends a run [m], > 0; none = 4·robot.radius, two
+  /// body diameters (BARN's 1 m for its 0.25 m disc; the thesis's 2 m for its 0.5 m robot).
+  std::optional<double> goal_tolerance;
   std::uint64_t seed = 1;       ///< root of every random generator of the run
 };
 
@@ -61,6 +63,8 @@ struct Scenario {
 
   /// The goal of robot i: its own, else the scenario's. Requires a validated scenario.
   Vec2 goal_of(std::size_t i) const;
+  /// sim.goal_tolerance, or its default for the robot [m].
+  double goal_tolerance() const;
   /// The start yaw of robot i: its own, else facing its goal.
   double yaw_of(std::size_t i) const;
 };
