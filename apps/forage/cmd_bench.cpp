@@ -54,17 +54,6 @@ auto as_usage(F&& f) {
   }
 }
 
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t comma = std::min(text.find(',', pos), text.size());
-    out.push_back(text.substr(pos, comma - pos));
-    if (comma == text.size()) return out;
-    pos = comma + 1;
-  }
-}
-
 struct BenchArgs {
   std::vector<std::string> scenarios;
   std::string planners;
@@ -81,7 +70,7 @@ int bench(const BenchArgs& a) {
   if (a.planners.empty()) {
     for (std::string_view p : planner_names()) options.planners.emplace_back(p);
   } else {
-    options.planners = split_commas(a.planners);
+    options.planners = split_planner_list(a.planners);
   }
   options.seeds = as_usage([&] { return io::parse_seeds(a.seeds); });
   options.shard = as_usage([&] { return io::parse_shard(a.shard); });
@@ -103,7 +92,8 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--scenarios", a->scenarios, "Scenario files, or directories of *.yaml")->required();
   std::string planners;
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : ",") + std::string(n);
-  cmd->add_option("--planners", a->planners, "Comma-separated planners (default " + planners + ")");
+  cmd->add_option("--planners", a->planners,
+                  "Comma-separated planners, each NAME or a variant NAME[KEY=VALUE,...] (default " + planners + ")");
   cmd->add_option("--seeds", a->seeds, "Seeds: N, A-B, or a comma-separated list of them (default 1-100)");
   cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");

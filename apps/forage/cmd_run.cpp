@@ -22,6 +22,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   std::string out;
   std::string share;
+  std::vector<std::string> params;  // KEY=VALUE
 };
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -34,16 +35,26 @@ double cpu_seconds() {
 int run(const RunOptions& opt, bool seed_given) {
   const std::string text = io::read_text_file(opt.scenario);
   Scenario scenario = io::parse_scenario(text, opt.scenario);
-  if (!opt.planner.empty() && opt.planner != scenario.planner.name) {
-    // Another planner's parameters do not apply: it runs with its defaults.
-    scenario.planner = PlannerConfig{.name = opt.planner, .params = {}};
+  // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
+  std::vector<std::pair<std::string, double>> overrides;
+  for (const std::string& kv : opt.params) {
+    try {
+      const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
+      overrides.push_back(v.params.at(0));
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--param: ") + e.what());
+    }
   }
+  scenario.planner = apply_planner(scenario.planner, opt.planner, overrides);
   if (seed_given) scenario.sim.seed = opt.seed;
   if (!opt.share.empty()) scenario.swarm.share = opt.share == "on";
   try {
     validate(scenario);
   } catch (const InputError& e) {
-    const std::string where = e.field() == "planner.name" ? "--planner" : e.field();
+    std::string where = e.field() == "planner.name" ? "--planner" : e.field();
+    for (const auto& [key, value] : overrides) {
+      if (e.field() == "planner." + key) where = "--param " + key;
+    }
     throw io::ScenarioError(opt.scenario, where, 0, 0, e.what());
   }
 
@@ -80,6 +91,7 @@ Action add_run_command(CLI::App& app) {
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
   cmd->add_option("--planner", opt->planner, "Planner, overriding the file: " + planners);
   cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--param", opt->params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
   cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));

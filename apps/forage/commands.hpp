@@ -25,5 +25,6 @@ Action add_plot_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_bench_merge_command(CLI::App& app);
 Action add_generate_command(CLI::App& app);
+Action add_params_command(CLI::App& app);
 
 }  // namespace forage::cli

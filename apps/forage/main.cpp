@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Action> actions = {add_run_command(app), add_validate_command(app), add_plot_command(app),
                                        add_bench_command(app), add_bench_merge_command(app),
-                                       add_generate_command(app)};
+                                       add_generate_command(app), add_params_command(app)};
 
   try {
     app.parse(argc, argv);

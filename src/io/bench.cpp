@@ -145,7 +145,8 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
     }
     for (const std::string& planner : options.planners) {
       Scenario t = s;
-      if (planner != t.planner.name) t.planner = PlannerConfig{.name = planner, .params = {}};
+      const PlannerVariant v = parse_planner_variant(planner, "--planners");
+      t.planner = apply_planner(t.planner, v.name, v.params);
       try {
         validate(t);
       } catch (const InputError& e) {
@@ -160,7 +161,8 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
 std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, std::uint64_t seed,
                               const std::vector<std::optional<double>>& optimal) {
   Scenario s = base;
-  if (planner != s.planner.name) s.planner = PlannerConfig{.name = planner, .params = {}};
+  const PlannerVariant v = parse_planner_variant(planner, "--planners");
+  s.planner = apply_planner(s.planner, v.name, v.params);
   s.sim.seed = seed;
   const double cpu0 = thread_cpu_seconds();
   Simulation sim(s);
@@ -184,8 +186,15 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
                  .min_clearance = r.min_clearance,
                  .steps = trace.robots[i].steps,
                  .cpu_seconds = cpu};
-    if (r.status == RobotStatus::Reached && optimal[i] && *optimal[i] > 0.0) {
-      row.length_ratio = r.path_length / *optimal[i];
+    if (optimal[i] && *optimal[i] > 0.0) {
+      // BARN's optimal time and score (the challenge's run.py, 2022-2023 rule).
+      const double t_opt = *optimal[i] / s.robot.max_wheel_speed;
+      row.score = 0.0;
+      if (r.status == RobotStatus::Reached) {
+        row.length_ratio = r.path_length / *optimal[i];
+        row.time_ratio = r.time / t_opt;
+        row.score = t_opt / std::clamp(r.time, 4.0 * t_opt, 8.0 * t_opt);
+      }
     }
     rows.push_back(std::move(row));
   }
@@ -251,11 +260,13 @@ BenchSummary run_bench(const BenchOptions& options) {
   const std::vector<std::string_view> known = planner_names();
   std::set<std::string> listed;
   for (const std::string& p : options.planners) {
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
+    const PlannerVariant v = parse_planner_variant(p, "--planners");
+    if (std::find(known.begin(), known.end(), v.name) == known.end()) {
       std::string names;
       for (std::string_view n : known) names += (names.empty() ? "" : ", ") + std::string(n);
-      throw InputError("--planners", "unknown planner '" + p + "' (known: " + names + ")");
+      throw InputError("--planners", "unknown planner '" + v.name + "' (known: " + names + ")");
     }
+    if (v.label != p) throw InputError("--planners", "planner '" + p + "' has spaces: write it as '" + v.label + "'");
     if (!listed.insert(p).second) throw InputError("--planners", "planner '" + p + "' is listed twice");
   }
   if (options.planners.empty()) throw InputError("--planners", "no planner given");

@@ -53,6 +53,9 @@ std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite
     std::set<std::string> scenarios;
     std::vector<double> ratios;
     std::vector<double> times;
+    std::vector<double> time_ratios;
+    double score_sum = 0.0;
+    std::size_t scored = 0;
   };
   std::map<std::string, std::set<std::string>> suites;  // suite -> its scenarios in rows
   if (by_suite) {
@@ -69,6 +72,11 @@ std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite
     a.runs.insert({r.scenario, r.seed});
     a.scenarios.insert(r.scenario);
     ++a.cell.robots;
+    if (r.score) {
+      a.score_sum += *r.score;
+      ++a.scored;
+    }
+    if (r.time_ratio) a.time_ratios.push_back(*r.time_ratio);
     if (r.status == "reached") {
       ++a.cell.reached;
       a.times.push_back(r.time);
@@ -95,6 +103,8 @@ std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite
       c.ratio_p95 = quantile(a.ratios, 0.95);
     }
     if (!a.times.empty()) c.time_median = quantile(a.times, 0.5);
+    if (!a.time_ratios.empty()) c.time_ratio_median = quantile(a.time_ratios, 0.5);
+    if (a.scored > 0) c.score_mean = a.score_sum / static_cast<double>(a.scored);
     out.push_back(std::move(c));
   }
   return out;
@@ -173,14 +183,15 @@ std::string bench_report(std::span<const BenchRow> rows, const Provenance& prove
                      seeds.empty() ? "none" : ranges(seeds));
   out +=
       "| scenario | planner | runs | robots | success | collision | stuck | timeout | unreachable "
-      "| length ratio median | length ratio p95 | median time to goal [s] |\n"
-      "|---|---|--:|--:|---|---|---|---|---|--:|--:|--:|\n";
+      "| length ratio median | length ratio p95 | median time to goal [s] | median time / T_opt | mean BARN score |\n"
+      "|---|---|--:|--:|---|---|---|---|---|--:|--:|--:|--:|--:|\n";
   for (const BenchCell& c : cells) {
     const std::string name = c.scenarios > 1 ? fmt::format("{} (suite of {})", c.scenario, c.scenarios) : c.scenario;
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(name),
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(name),
                        md_cell(c.planner), c.runs, c.robots, rate(c.reached, c.robots), rate(c.collided, c.robots),
                        rate(c.stuck, c.robots), rate(c.timeout, c.robots), rate(c.unreachable, c.robots),
-                       maybe(c.ratio_median, "{:.3f}"), maybe(c.ratio_p95, "{:.3f}"), maybe(c.time_median, "{:.1f}"));
+                       maybe(c.ratio_median, "{:.3f}"), maybe(c.ratio_p95, "{:.3f}"), maybe(c.time_median, "{:.1f}"),
+                       maybe(c.time_ratio_median, "{:.2f}"), maybe(c.score_mean, "{:.4f}"));
   }
   out +=
       "\nEach rate is the share of robots (rows of runs.csv) that ended so: success = `reached`, "
@@ -188,7 +199,10 @@ std::string bench_report(std::span<const BenchRow> rows, const Provenance& prove
       "its Wilson 95% score interval [%]. length ratio = path_length / optimal_length, the path "
       "driven over the shortest collision-free path with the map known, over the robots that "
       "reached their goal; p95 is its 95th percentile (linear interpolation, R's type 7). The "
-      "median time to goal is over the robots that reached it. – where there is nothing to take "
+      "median time to goal is over the robots that reached it, and so is the median of time / T_opt, with "
+      "T_opt = optimal_length / max_wheel_speed, BARN's optimal time. The BARN score of a run is "
+      "T_opt / clip(time, 4 T_opt, 8 T_opt) if the robot reached its goal, else 0 (the BARN "
+      "Challenge's 2022-2023 rule; at most 0.25), averaged over every robot with an optimal length. – where there is nothing to take "
       "it over. A suite is the scenarios whose names differ only in a trailing number (as `forage "
       "generate` names them), pooled: its runs are its (scenario, seed) pairs. Definitions: docs/bench.md.\n\n"
       "![Success rate per scenario and planner](success.svg)\n";

@@ -15,7 +15,7 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 14;
+constexpr std::size_t kColumns = 16;
 
 void put_text(std::string& out, const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) {
@@ -54,6 +54,10 @@ std::string result_part(const BenchRow& r) {
   put_optional(out, r.optimal_length);
   out += ',';
   put_optional(out, r.length_ratio);
+  out += ',';
+  put_optional(out, r.time_ratio);
+  out += ',';
+  put_optional(out, r.score);
   out += ',' + std::to_string(r.local_minima) + ',' + std::to_string(r.virtual_obstacles) + ',';
   put_real(out, r.min_clearance);
   out += ',' + std::to_string(r.steps) + ',';
@@ -171,11 +175,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     real(6, "path_length", r.path_length);
     optional_real(7, "optimal_length", r.optimal_length);
     optional_real(8, "length_ratio", r.length_ratio);
-    if (!parse_number(f[9], r.local_minima)) bad("local_minima: not a count: '" + f[9] + "'");
-    if (!parse_number(f[10], r.virtual_obstacles)) bad("virtual_obstacles: not a count: '" + f[10] + "'");
-    real(11, "min_clearance", r.min_clearance);
-    if (!parse_number(f[12], r.steps)) bad("steps: not a count: '" + f[12] + "'");
-    real(13, "cpu_seconds", r.cpu_seconds);
+    optional_real(9, "time_ratio", r.time_ratio);
+    optional_real(10, "score", r.score);
+    if (!parse_number(f[11], r.local_minima)) bad("local_minima: not a count: '" + f[11] + "'");
+    if (!parse_number(f[12], r.virtual_obstacles)) bad("virtual_obstacles: not a count: '" + f[12] + "'");
+    real(13, "min_clearance", r.min_clearance);
+    if (!parse_number(f[14], r.steps)) bad("steps: not a count: '" + f[14] + "'");
+    real(15, "cpu_seconds", r.cpu_seconds);
     out.rows.push_back(std::move(r));
     out.ends.push_back(rec.end);
   }

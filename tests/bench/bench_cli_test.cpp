@@ -95,7 +95,7 @@ TEST_F(BenchCli, ReportRatesAgreeWithRunsCsv) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    ASSERT_EQ(f.size(), 14u) << line;
+    ASSERT_EQ(f.size(), 16u) << line;
     auto& c = counts[f[0] + " | " + f[1]];
     ++c[f[4]];
     ++c["all"];

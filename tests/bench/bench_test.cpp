@@ -101,7 +101,7 @@ TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   BenchRow r = row("odd, \"name\"", "apf", 3, "r1", "stuck", 12.5);
   r.optimal_length.reset();
   const std::string line = format_row(r);
-  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,0,0,0.000000,200,0.250000\n");
+  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000\n");
   const RunsFile f = parse_runs_csv(std::string(kRunsHeader) + "\n" + line, "runs.csv");
   ASSERT_EQ(f.rows.size(), 1u);
   EXPECT_FALSE(f.torn);
@@ -123,7 +123,7 @@ TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
   EXPECT_TRUE(parse_runs_csv(header.substr(0, 10), "runs.csv").torn);
   EXPECT_THROW(parse_runs_csv("a,b\n", "runs.csv"), ScenarioError);
   try {
-    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,0,0,0,1,0\n", "out/runs.csv");
+    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0\n", "out/runs.csv");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "out/runs.csv:3: seed: not a non-negative integer: 'x'");

@@ -32,6 +32,12 @@ struct BenchRow {
   double path_length = 0.0;              ///< [m]
   std::optional<double> optimal_length;  ///< [m]; none where no path exists (optimal_path.hpp)
   std::optional<double> length_ratio;    ///< path_length / optimal_length; only for reached robots
+  /// time / T_opt, T_opt = optimal_length / max_wheel_speed (BARN's optimal time); only for
+  /// reached robots.
+  std::optional<double> time_ratio;
+  /// BARN's score (2022-2023 rule): T_opt / clip(time, 4 T_opt, 8 T_opt) if reached, else 0;
+  /// at most 0.25. None where there is no optimal length.
+  std::optional<double> score;
   std::uint32_t local_minima = 0;
   std::uint32_t virtual_obstacles = 0;
   double min_clearance = 0.0;            ///< [m]
@@ -40,7 +46,7 @@ struct BenchRow {
 };
 
 inline constexpr std::string_view kRunsHeader =
-    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,local_minima,"
+    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
     "virtual_obstacles,min_clearance,steps,cpu_seconds";
 
 /// One CSV line, with its '\n'. Reals with 6 decimals, blank for none; text fields quoted
@@ -98,6 +104,8 @@ struct BenchCell {
   std::optional<double> ratio_median;  ///< of length_ratio over the reached robots that have one
   std::optional<double> ratio_p95;
   std::optional<double> time_median;   ///< of time over the reached robots [s]
+  std::optional<double> time_ratio_median;  ///< of time_ratio over the reached robots
+  std::optional<double> score_mean;    ///< of score over every robot that has one (BARN's mean)
 };
 
 /// The suite a scenario belongs to: its name without a trailing "-<number>" ("maze-17" ->
