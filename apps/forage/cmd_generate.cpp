@@ -19,6 +19,7 @@ struct GenerateArgs {
   std::string kind;
   std::uint64_t seed = 1;
   int size = 0;
+  double scale = 1.0;
   std::string out;
 };
 
@@ -26,9 +27,14 @@ int generate(const GenerateArgs& a, bool size_given) {
   const GeneratorKind kind = *generator_from_string(a.kind);
   Scenario s;
   try {
-    s = forage::generate(kind, a.seed, size_given ? std::optional<int>(a.size) : std::nullopt);
+    if (kind == GeneratorKind::Rooms) {
+      if (size_given) throw UsageError("--size: rooms have no size; use --scale");
+      s = forage::generate_rooms(a.seed, a.scale);
+    } else {
+      s = forage::generate(kind, a.seed, size_given ? std::optional<int>(a.size) : std::nullopt);
+    }
   } catch (const InputError& e) {
-    throw UsageError(std::string("--size: ") + e.what());
+    throw UsageError(std::string(kind == GeneratorKind::Rooms ? "--scale: " : "--size: ") + e.what());
   }
   io::write_file_atomic(a.out, io::scenario_yaml(s));
   fmt::print("{}: {} obstacles, optimal length {:.1f} m -> {}\n", s.name, s.obstacles.size(),
@@ -41,11 +47,14 @@ int generate(const GenerateArgs& a, bool size_given) {
 Action add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random, solvable scenario");
-  cmd->add_option("kind", a->kind, "forest | traps | maze")->required()->check(CLI::IsMember({"forest", "traps", "maze"}));
+  cmd->add_option("kind", a->kind, "forest | traps | maze | rooms")
+      ->required()
+      ->check(CLI::IsMember({"forest", "traps", "maze", "rooms"}));
   cmd->add_option("--seed", a->seed, "Random seed")->required()->check(CLI::NonNegativeNumber);
   cmd->add_option("--size", a->size,
                   fmt::format("forest: discs (default {}), traps: pockets (default {}), maze: cells per side (default {})",
                               kDefaultForestSize, kDefaultTrapsSize, kDefaultMazeSize));
+  cmd->add_option("--scale", a->scale, "rooms: the length unit S [m], 0.01 to 100 (default 1; robot radius 0.2 S)");
   cmd->add_option("--out", a->out, "Scenario file to write (YAML)")->required();
   return [cmd, a]() { return *cmd ? generate(*a, cmd->count("--size") > 0) : -1; };
 }

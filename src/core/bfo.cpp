@@ -1,5 +1,7 @@
 #include "forage/planning/bfo.hpp"
 
+#include "forage/planning/safety.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -75,8 +77,9 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
   const double j_here = cost(p);
   const double d_here = distance(p, obs.goal);
   const double keep = obs.robot_radius + params.margin;
-  // Halfway to a candidate the body must keep half the margin, or at least not come closer than
-  // it is now (a moving obstacle may have come closer than the margin).
+  // All the way to a candidate the body must keep half the margin, or at least not come closer
+  // than it is now (a moving obstacle may have come closer than the margin). The whole segment,
+  // not a sample of it: a corner between samples is where a small margin is lost.
   const double keep_mid = std::min(obs.robot_radius + 0.5 * params.margin, clearance_of(p, obs));
   // Only obstacles within reach of the candidate circle can make a candidate unsafe.
   thread_local std::vector<std::pair<const SensedObstacle*, double>> near;
@@ -90,7 +93,7 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
   for (Vec2 c : candidates) {
     ScoredCandidate s{c, cost(c) - j_here, distance(c, obs.goal) - d_here, true};
     for (const auto& [o, extra] : near) {
-      if (surface_distance(*o, c) < keep + extra || surface_distance(*o, 0.5 * (p + c)) < keep_mid + extra) {
+      if (surface_distance(*o, c) < keep + extra || swept_surface_distance(*o, p, c) < keep_mid + extra) {
         s.safe = false;
         break;
       }
@@ -155,8 +158,12 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
   // obstacle may have come onto it). Half a step further than it was chosen means the robot has
   // been moved off its way (turning towards it moves it a little, which is not that): plan anew
   // from where it is.
+  // A target that has fallen behind the robot (it drove past, faster than it could turn) is
+  // given up too: circling round it would only orbit it.
   const double to_target = target_ ? distance(p, *target_) : 0.0;
-  if (target_ && to_target > 0.5 * params.step && to_target <= 1.5 * params.step &&
+  const bool ahead =
+      target_ && std::abs(wrap_angle(angle_of(*target_ - p) - obs.pose.yaw)) < 0.5 * std::numbers::pi;
+  if (target_ && ahead && to_target > 0.5 * params.step && to_target <= 1.5 * params.step &&
       clearance_of(*target_, obs) >= obs.robot_radius + params.margin) {
     out.target = *target_;
     return out;
@@ -172,6 +179,13 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
   out.target = p;
   out.mode = "hold";
   if (blocked_by_moving(obs, params.step, params.margin, scale_)) {
+    // Waiting is no place to be hit: what moves towards the robot is given way to.
+    if (auto away = evade(obs, params.step, 0.5 * params.margin + 0.1 * obs.robot_radius, scale_)) {
+      target_.reset();
+      out.target = *away;
+      out.mode = "evade";
+      return out;
+    }
     if (blocked_since_ < 0.0) blocked_since_ = obs.t;
     if (obs.t - blocked_since_ < params.wait_time) {
       out.mode = "wait";
@@ -186,11 +200,18 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
 }
 
 BfoPlanner::BfoPlanner(const BfoParams& params, const PlannerContext& context)
-    : forager_(params, context.seed, context.scale) {}
+    : forager_(params, context.seed, context.scale), scale_(context.scale) {}
 
 PlanStep BfoPlanner::step(const Observation& obs) {
   bool trapped = false;
   PlanStep out = forager_.step(obs, trapped);
+  // The arc the robot drives to its target must keep a tenth of its radius (planning/safety.hpp).
+  const Guard g = guarded_speed(obs, out.target, out.max_speed, scale_, 0.1 * obs.robot_radius);
+  out.max_speed = g.max_speed;
+  if (g.stop) {
+    out.target = obs.pose.position;
+    out.mode = "brake";
+  }
   if (trapped) {
     out.status = PlanStatus::Stuck;
     out.local_minimum = true;

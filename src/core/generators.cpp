@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -98,12 +99,13 @@ std::string_view to_string(GeneratorKind kind) {
     case GeneratorKind::Forest: return "forest";
     case GeneratorKind::Traps: return "traps";
     case GeneratorKind::Maze: return "maze";
+    case GeneratorKind::Rooms: return "rooms";
   }
   return "unknown";
 }
 
 std::optional<GeneratorKind> generator_from_string(std::string_view name) {
-  for (GeneratorKind k : {GeneratorKind::Forest, GeneratorKind::Traps, GeneratorKind::Maze}) {
+  for (GeneratorKind k : {GeneratorKind::Forest, GeneratorKind::Traps, GeneratorKind::Maze, GeneratorKind::Rooms}) {
     if (to_string(k) == name) return k;
   }
   return std::nullopt;
@@ -269,11 +271,71 @@ Scenario generate_maze(std::uint64_t seed, int size) {
   });
 }
 
+Scenario generate_rooms(std::uint64_t seed, double scale) {
+  if (!(scale >= 0.01 && scale <= 100.0)) {
+    throw InputError("scale", "rooms scale must be in [0.01, 100], got " + std::to_string(scale));
+  }
+  const double S = scale;
+  char scale_text[32];
+  std::snprintf(scale_text, sizeof scale_text, "%g", S);
+  const double body = 0.4 * S;
+  const double wall = 0.1 * S;
+  const std::string description = "Generated: forage generate rooms --seed " + std::to_string(seed) + " --scale " +
+                                  scale_text + ". A 10 x 8 room of scale " + scale_text +
+                                  " m, a partition with one door 2.5-4 body diameters wide, boxes.";
+  // Centimetres at scale 1, proportionally finer or coarser at others.
+  const auto q = [&](double v) { return std::round(v / (0.01 * S)) * 0.01 * S; };
+  const auto qp = [&](Vec2 p) { return Vec2{q(p.x), q(p.y)}; };
+  return first_acceptable(seed, "rooms", [&](Random& rng) {
+    const double w = 10.0 * S, h = 8.0 * S;
+    const double xp = q(rng.uniform(4.0, 6.0) * S);                 // the partition's centre line
+    const double door = q(rng.uniform(2.5, 4.0) * body);            // free width between its ends
+    const double yd = q(rng.uniform(1.5 * S + 0.5 * door, 6.5 * S - 0.5 * door));  // the door's centre
+    const bool left_to_right = rng.below(2) == 0;
+    const auto in_half = [&](bool left) {
+      return qp(Vec2{left ? rng.uniform(0.8 * S, xp - 1.0 * S) : rng.uniform(xp + 1.0 * S, w - 0.8 * S),
+                     rng.uniform(0.8 * S, h - 0.8 * S)});
+    };
+    const Vec2 start = in_half(left_to_right);
+    const Vec2 goal = in_half(!left_to_right);
+    Scenario s = base("rooms-s" + std::string(scale_text) + "-" + std::to_string(seed), description,
+                      {{0.0, 0.0}, {w, h}}, start, goal);
+    s.goal = goal;
+    s.robots[0].start = start;
+    s.robot = {.radius = 0.2 * S, .wheel_base = 0.32 * S, .max_wheel_speed = 1.0 * S, .max_wheel_accel = 2.0 * S};
+    s.sensor.range = 5.0 * S;
+    s.sim.max_time = 120.0;
+    // The wall's ends are round: its centre line stops half a thickness short of the door.
+    const double half = 0.5 * wall;
+    s.obstacles.push_back({Wall{{{xp, 0.0}, {xp, yd - 0.5 * door - half}}, wall}, {}});
+    s.obstacles.push_back({Wall{{{xp, yd + 0.5 * door + half}, {xp, h}}, wall}, {}});
+    const int boxes = 3 + static_cast<int>(rng.below(4));
+    std::vector<Aabb> placed;
+    for (int tries = 0; tries < 200 && static_cast<int>(placed.size()) < boxes; ++tries) {
+      const double side = q(rng.uniform(0.4, 1.2) * S);
+      const Vec2 c = qp(Vec2{rng.uniform(0.5 * S, w - 0.5 * S), rng.uniform(0.5 * S, h - 0.5 * S)});
+      const Aabb box{c - Vec2{0.5 * side, 0.5 * side}, c + Vec2{0.5 * side, 0.5 * side}};
+      // Clear of the partition and its door by two bodies, of the start and goal by one and a
+      // half, and of the other boxes by two, so that no box closes the door.
+      bool ok = box.min.x > xp + half + 2.0 * body || box.max.x < xp - half - 2.0 * body;
+      ok = ok && !overlaps(inflated(box, 1.5 * body), Aabb{start, start}) &&
+           !overlaps(inflated(box, 1.5 * body), Aabb{goal, goal});
+      for (const Aabb& b : placed) ok = ok && !overlaps(inflated(box, 2.0 * body), b);
+      if (!ok) continue;
+      placed.push_back(box);
+      s.obstacles.push_back(
+          {Polygon{{box.min, {box.max.x, box.min.y}, box.max, {box.min.x, box.max.y}}}, {}});
+    }
+    return s;
+  });
+}
+
 Scenario generate(GeneratorKind kind, std::uint64_t seed, std::optional<int> size) {
   switch (kind) {
     case GeneratorKind::Forest: return generate_forest(seed, size.value_or(kDefaultForestSize));
     case GeneratorKind::Traps: return generate_traps(seed, size.value_or(kDefaultTrapsSize));
     case GeneratorKind::Maze: return generate_maze(seed, size.value_or(kDefaultMazeSize));
+    case GeneratorKind::Rooms: return generate_rooms(seed);
   }
   throw std::logic_error("unknown generator kind");
 }

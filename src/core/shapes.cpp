@@ -112,6 +112,37 @@ bool inside_polygon(std::span<const Vec2> v, Vec2 p) {
   return inside;
 }
 
+double segments_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
+    return 0.0;
+  }
+  return std::min({segment_distance(a, c, d), segment_distance(b, c, d), segment_distance(c, a, b),
+                   segment_distance(d, a, b)});
+}
+
+double swept_distance(const Shape& shape, Vec2 a, Vec2 b) {
+  if (const auto* c = std::get_if<Circle>(&shape)) return segment_distance(c->center, a, b) - c->radius;
+  if (const auto* w = std::get_if<Wall>(&shape)) {
+    double d = kInf;
+    for (std::size_t i = 0; i + 1 < w->points.size(); ++i) {
+      d = std::min(d, segments_distance(a, b, w->points[i], w->points[i + 1]));
+    }
+    return d - 0.5 * w->thickness;
+  }
+  const auto& poly = std::get<Polygon>(shape);
+  // Inside at an end: that end's (negative) distance. Outside at both: the segment enters the
+  // polygon only through an edge, so the least distance to the edges is the answer, 0 if it
+  // crosses one.
+  const double da = signed_distance(shape, a), db = signed_distance(shape, b);
+  if (da <= 0.0 || db <= 0.0) return std::min(da, db);
+  double d = kInf;
+  const std::size_t n = poly.points.size();
+  for (std::size_t i = 0; i < n; ++i) d = std::min(d, segments_distance(a, b, poly.points[i], poly.points[(i + 1) % n]));
+  return d;
+}
+
 SurfacePoint closest_point(const Shape& shape, Vec2 p) {
   return std::visit(
       [p](const auto& s) -> SurfacePoint {

@@ -144,6 +144,7 @@ void Simulation::plan(std::size_t i) {
   const Observation obs{.t = t_,
                         .pose = a.state.pose,
                         .velocity = a.velocity(),
+                        .wheel_speeds = {a.state.v_left, a.state.v_right},
                         .goal = a.goal,
                         .robot_radius = scenario_.robot.radius,
                         .sensor_range = scenario_.sensor.range,
@@ -156,7 +157,7 @@ void Simulation::plan(std::size_t i) {
   a.local_minimum = plan.local_minimum;
   a.proposed = std::move(plan.proposed);
   a.mapped = std::move(plan.mapped);
-  a.command = track(a.state, plan.target, plan.max_speed, scenario_.robot);
+  a.command = track(a.state, plan.target, plan.max_speed, scenario_.robot, TrackingParams::for_robot(scenario_.robot));
   double clearance = scenario_.sensor.range;
   for (const SensedObstacle& o : sensed) {
     if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);

@@ -1,5 +1,7 @@
 #include "forage/planning/swbfo.hpp"
 
+#include "forage/planning/safety.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -59,7 +61,11 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
     path_.push_back(obs.pose.position);
     reset_progress(obs);
   }
-  if (params_.memory == 0.0) return retreating_ ? retreat(obs) : forage(obs);
+  if (params_.memory == 0.0) {
+    PlanStep out = retreating_ ? retreat(obs) : forage(obs);
+    guard(obs, out);
+    return out;
+  }
   std::vector<MapCell> fresh;
   remember(obs, fresh);
   PlanStep out = descend(obs);
@@ -360,6 +366,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     out.target = p;
     out.mode = "brake";
   }
+  guard(obs, out);
   if (trapped) {
     close_way(obs, out.mapped);
     out.local_minimum = true;
@@ -372,6 +379,16 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     }
   }
   return out;
+}
+
+void SwbfoPlanner::guard(const Observation& obs, PlanStep& out) const {
+  // The drive to the target is an arc: it must keep a tenth of the radius from what is sensed.
+  const Guard g = guarded_speed(obs, out.target, out.max_speed, context_.scale, 0.1 * obs.robot_radius);
+  out.max_speed = g.max_speed;
+  if (g.stop) {
+    out.target = obs.pose.position;
+    out.mode = "brake";
+  }
 }
 
 void SwbfoPlanner::refresh_field(const Observation& obs) {
@@ -441,6 +458,11 @@ PlanStep SwbfoPlanner::retreat(const Observation& obs) {
     if (!path_blocked(obs, path_[waypoint_])) {
       retreat_blocked_since_ = -1.0;
       out.target = path_[waypoint_];
+      return out;
+    }
+    if (auto away = evade(obs, params_.step, 0.5 * params_.margin + 0.1 * obs.robot_radius, context_.scale)) {
+      out.target = *away;
+      out.mode = "evade";
       return out;
     }
     if (retreat_blocked_since_ < 0.0) retreat_blocked_since_ = obs.t;

@@ -52,18 +52,6 @@ double robot_clearance(const Observation& obs, Vec2 q, std::uint32_t robots_belo
   return c;
 }
 
-/// Distance between segments [a, b] and [c, d]: zero if they cross, else the least of the
-/// four endpoint-to-segment distances (Ericson 5.1.9, the non-parallel case done by cases).
-double segments_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
-    return 0.0;
-  }
-  return std::min({segment_distance(a, c, d), segment_distance(b, c, d), segment_distance(c, a, b),
-                   segment_distance(d, a, b)});
-}
-
 /// Whether two obstacles, grown by inflation, touch: then their grown boundaries are one
 /// boundary of the free space, and following may pass from one to the other.
 bool grown_touch(const SensedObstacle& x, const SensedObstacle& y, double inflation) {

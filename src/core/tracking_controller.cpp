@@ -13,9 +13,14 @@ WheelCommand track(const DiffDriveState& state, Vec2 target, double max_speed, c
 
   const double v_max = robot.max_wheel_speed;
   const double alpha = wrap_angle(angle_of(to_target) - state.pose.yaw);
+  // The turn rate: proportional to the heading error, but never faster than the wheels can
+  // brake the turn within the error that is left (half their angular deceleration, for the
+  // tick of delay), or the heading overshoots and a small, quick robot circles its target.
+  const double turn_decel = 2.0 * robot.max_wheel_accel / robot.wheel_base;  // [rad/s^2]
+  const double turn_cap = std::sqrt(turn_decel * std::abs(alpha));
+  const double omega = std::clamp(params.heading_gain * alpha, -turn_cap, turn_cap);
   // Half the wheel-speed difference that the turn rate needs; a wheel can give at most v_max.
-  const double half_turn =
-      std::clamp(params.heading_gain * alpha * 0.5 * robot.wheel_base, -v_max, v_max);
+  const double half_turn = std::clamp(omega * 0.5 * robot.wheel_base, -v_max, v_max);
 
   double v = 0.0;
   if (std::abs(alpha) < params.turn_in_place) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +16,12 @@ namespace forage {
 namespace {
 
 constexpr GeneratorKind kKinds[] = {GeneratorKind::Forest, GeneratorKind::Traps, GeneratorKind::Maze};
+
+std::string fmt_name(double scale, std::uint64_t seed) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "rooms-s%g-%llu", scale, static_cast<unsigned long long>(seed));
+  return buf;
+}
 
 TEST(Generators, EveryKindValidatesAndIsSolvableOverTwentySeeds) {
   for (GeneratorKind kind : kKinds) {
@@ -81,6 +88,32 @@ TEST(Generators, TheSuitesAreWhatTheGeneratorsMake) {
     EXPECT_EQ(text.str(), io::scenario_yaml(generate(*kind, std::stoull(stem.substr(dash + 1))))) << e.path();
   }
   EXPECT_GE(files, 9);
+}
+
+TEST(Generators, RoomsScaleEverythingWithTheirScale) {
+  for (double scale : {1.0, 5.0, 20.0}) {
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const Scenario s = generate_rooms(seed, scale);
+      const std::string what = s.name;
+      EXPECT_NO_THROW(validate(s)) << what;
+      EXPECT_EQ(s.name, fmt_name(scale, seed));
+      EXPECT_DOUBLE_EQ(s.robot.radius, 0.2 * scale) << what;
+      EXPECT_DOUBLE_EQ(s.bounds.max.x, 10.0 * scale) << what;
+      EXPECT_FALSE(s.sim.goal_tolerance) << what;  // derived from the robot
+      EXPECT_TRUE(optimal_length(s, 0)) << what;
+      // The partition's two walls leave one door 2.5 to 4 body diameters wide.
+      ASSERT_GE(s.obstacles.size(), 5u) << what;
+      const auto& low = std::get<Wall>(s.obstacles[0].shape);
+      const auto& high = std::get<Wall>(s.obstacles[1].shape);
+      const double door = high.points[0].y - low.points[1].y - low.thickness;
+      EXPECT_GE(door, 2.5 * 0.4 * scale - 0.02 * scale) << what;
+      EXPECT_LE(door, 4.0 * 0.4 * scale + 0.02 * scale) << what;
+      // The start and the goal lie on either side of it.
+      EXPECT_LT((s.robots[0].start.x - low.points[0].x) * (s.goal_of(0).x - low.points[0].x), 0.0) << what;
+    }
+  }
+  EXPECT_THROW(generate_rooms(1, 0.0), InputError);
+  EXPECT_THROW(generate_rooms(1, 1000.0), InputError);
 }
 
 }  // namespace

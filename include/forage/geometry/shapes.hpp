@@ -59,7 +59,15 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b);
 /// Even-odd point-in-polygon test; points on the boundary may go either way.
 bool inside_polygon(std::span<const Vec2> vertices, Vec2 p);
 
+/// Distance between segments [a, b] and [c, d]: zero if they cross, else the least of the
+/// four endpoint-to-segment distances (Ericson 5.1.9, the non-parallel case done by cases).
+double segments_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+
 SurfacePoint closest_point(const Shape& shape, Vec2 p);
+/// The least signed distance from the points of segment [a, b] to the shape: what a disc swept
+/// from a to b keeps from it. Exact for every shape; negative when the segment enters it (then
+/// not the depth, only some negative value no larger than signed_distance at a or b).
+double swept_distance(const Shape& shape, Vec2 a, Vec2 b);
 double signed_distance(const Shape& shape, Vec2 p);
 Aabb bounding_box(const Shape& shape);
 /// The shape moved by offset.

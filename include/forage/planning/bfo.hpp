@@ -42,7 +42,7 @@ struct BfoParams {
   double w_obstacle = 0.08;    ///< W_o, width parameter of an obstacle's Gaussian [1/m^2], > 0; default 0.08 / body diameter^2 (1/e at 3.5 diameters); smaller reacts from further away and closes wider gaps
   double h_goal = 10.0;        ///< H_g, depth of the goal's Gaussian [-], > 0; larger pulls harder through gaps
   double w_goal = 5e-5;        ///< W_g, width parameter of the goal's Gaussian [1/m^2], > 0; default 5e-5 / body diameter^2: its pull 2·H_g·W_g·D·exp(-W_g·D²) peaks at D = 1/sqrt(2·W_g) = 100 diameters; keep W_g·D² well below 700
-  double margin = 0.5;         ///< clearance kept between body and obstacles [m], >= 0; default one radius
+  double margin = 0.2;         ///< clearance kept between body and obstacles [m], >= 0; default 0.4 radius: swbfo's guard (planning/safety.hpp) keeps the arcs the segments do not see clear, so no more is needed
   double patience = 5;         ///< consecutive empty planning attempts before a trap is declared [-], >= 1
   double wait_time = 10.0;     ///< how long to wait for a moving obstacle that blocks the way [s], >= 0; default 20 body times (diameter / top speed)
 };
@@ -58,7 +58,7 @@ inline constexpr ParamSpec<BfoParams> kBfoParamTable[] = {
     {"w_goal", &BfoParams::w_goal, 0.0, kNoLimit, true, "1/m^2", "width parameter of the goal's Gaussian",
      "5e-5 / (2·radius)^2", [](const Scale& s) { return 5e-5 / (s.body() * s.body()); }},
     {"margin", &BfoParams::margin, 0.0, kNoLimit, false, "m", "clearance kept between body and obstacles",
-     "radius", [](const Scale& s) { return s.radius; }},
+     "0.4·radius", [](const Scale& s) { return 0.4 * s.radius; }},
     {"patience", &BfoParams::patience, 1.0, 1e6, false, "-", "empty planning attempts before a trap"},
     {"wait_time", &BfoParams::wait_time, 0.0, 1e6, false, "s", "wait for a moving obstacle in the way",
      "20·(2·radius) / max_wheel_speed", [](const Scale& s) { return 20.0 * s.body_time(); }},
@@ -139,6 +139,7 @@ class BfoPlanner final : public LocalPlanner {
 
  private:
   Forager forager_;
+  Scale scale_;
 };
 
 }  // namespace forage

@@ -45,7 +45,7 @@ struct SwbfoParams : BfoParams {
   double progress_distance = 1.0;   ///< improvement that counts as progress [m], >= 0; default one body diameter
   double record_spacing = 0.5;      ///< spacing of the recorded path [m], > 0; default one radius
   double memory = 1;                ///< 1: map what is sensed and forage down its field; 0: the thesis's method alone
-  double map_resolution = 0.5;      ///< cell size of the memory map [m], 0.05..10; default one radius; finer resolves narrower gaps, costs quadratically
+  double map_resolution = 0.25;     ///< cell size of the memory map [m], 0.05..10; default half a radius, which resolves the gaps a body with its margin passes; finer resolves narrower gaps, costs quadratically
   double unknown_cost = 2.0;        ///< cost of a metre of ground never seen, against 1 for ground seen free [-], >= 1; 1 is the plain free-space assumption, more follows the ways the swarm knows
 };
 
@@ -63,7 +63,7 @@ inline constexpr ParamSpec<SwbfoParams> kSwbfoOwnParams[] = {
      "radius", [](const Scale& s) { return s.radius; }},
     {"memory", &SwbfoParams::memory, 0.0, 1.0, false, "-", "1: map and descend its field; 0: the thesis's method"},
     {"map_resolution", &SwbfoParams::map_resolution, 0.05, 10.0, false, "m", "cell size of the memory map",
-     "radius, within 0.05..10", [](const Scale& s) { return std::clamp(s.radius, 0.05, 10.0); }},
+     "radius / 2, within 0.05..10", [](const Scale& s) { return std::clamp(0.5 * s.radius, 0.05, 10.0); }},
     {"unknown_cost", &SwbfoParams::unknown_cost, 1.0, 1e3, false, "-", "cost of unseen ground against seen free ground"},
 };
 inline constexpr auto kSwbfoParamTable = extend_table<SwbfoParams>(kBfoParamTable, kSwbfoOwnParams);
@@ -85,6 +85,7 @@ class SwbfoPlanner final : public LocalPlanner {
   std::optional<VirtualObstacle> virtual_obstacle_at(Vec2 trap_point, const Observation& obs) const;
   PlanStep retreat(const Observation& obs);
   void reset_progress(const Observation& obs);
+  void guard(const Observation& obs, PlanStep& out) const;
   bool path_blocked(const Observation& obs, Vec2 waypoint) const;
   // Memory mode.
   void remember(const Observation& obs, std::vector<MapCell>& fresh);

@@ -10,9 +10,17 @@
 namespace forage {
 
 struct TrackingParams {
-  double heading_gain = 4.0;  ///< turn rate per radian of heading error [1/s], > 0
+  /// Turn rate per radian of heading error [1/s], > 0. for_robot() makes it max_wheel_speed /
+  /// radius (4/s for the 0.5 m, 2 m/s robot): the heading settles in the time the robot drives
+  /// about a body diameter, so a small fast robot turns as fast, relative to its size, as a
+  /// large one and does not circle round targets a step away.
+  double heading_gain = 4.0;
   /// Heading error beyond which the robot stops advancing and turns on the spot [rad].
   double turn_in_place = 1.2;
+
+  static TrackingParams for_robot(const RobotParams& robot) {
+    return {.heading_gain = robot.max_wheel_speed / robot.radius};
+  }
 };
 
 WheelCommand track(const DiffDriveState& state, Vec2 target, double max_speed, const RobotParams& robot,

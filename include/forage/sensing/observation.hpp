@@ -36,6 +36,11 @@ inline bool is_moving(const SensedObstacle& o) {
 inline double surface_distance(const SensedObstacle& o, Vec2 p) {
   return signed_distance(*o.shape, p - o.offset);
 }
+/// The least signed distance from the segment [a, b] to the sensed obstacle's surface at the
+/// observation time: what a body driven straight from a to b keeps from it.
+inline double swept_surface_distance(const SensedObstacle& o, Vec2 a, Vec2 b) {
+  return swept_distance(*o.shape, a - o.offset, b - o.offset);
+}
 inline SurfacePoint surface_point(const SensedObstacle& o, Vec2 p) {
   SurfacePoint s = closest_point(*o.shape, p - o.offset);
   s.point += o.offset;
@@ -66,6 +71,7 @@ struct Observation {
   double t = 0.0;                 ///< [s]
   Pose pose;
   Vec2 velocity;                  ///< robot's own velocity [m/s]
+  Vec2 wheel_speeds;              ///< odometry: left (x) and right (y) wheel speeds [m/s]
   Vec2 goal;                      ///< [m]
   double robot_radius = 0.5;      ///< own body radius [m]
   double sensor_range = 15.0;     ///< [m]

@@ -18,9 +18,9 @@
 
 namespace forage {
 
-enum class GeneratorKind : std::uint8_t { Forest, Traps, Maze };
+enum class GeneratorKind : std::uint8_t { Forest, Traps, Maze, Rooms };
 
-/// "forest", "traps", "maze".
+/// "forest", "traps", "maze", "rooms".
 std::string_view to_string(GeneratorKind kind);
 std::optional<GeneratorKind> generator_from_string(std::string_view name);
 
@@ -42,6 +42,15 @@ Scenario generate_traps(std::uint64_t seed, int size = kDefaultTrapsSize);
 /// loops; start in the bottom-left cell, goal in the top-right one.
 inline constexpr int kDefaultMazeSize = 8;
 Scenario generate_maze(std::uint64_t seed, int size = kDefaultMazeSize);
+
+/// rooms: a 10 S x 8 S room (S = scale, 0.01 to 100, default 1) split by a partition wall
+/// 0.1 S thick with one door 2.5 to 4 body diameters wide, and 3 to 6 square boxes of side 0.4 S
+/// to 1.2 S; a start in one half, the goal in the other. Everything scales with S, the robot
+/// too: radius 0.2 S, wheel base 0.32 S, 1 S m/s, 2 S m/s^2, a 5 S sensor, max_time 120 s; no
+/// planner section and no goal_tolerance, so every default is the one derived from that robot.
+/// Named rooms-s<S>-<seed> ("rooms-s1-7"), so each scale is a suite of its own.
+inline constexpr double kDefaultRoomsScale = 1.0;
+Scenario generate_rooms(std::uint64_t seed, double scale = kDefaultRoomsScale);
 
 /// The generator of kind, with its default size when size is none. Throws InputError (field
 /// "size") when size is out of its range.
