@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "forage/error.hpp"
+#include "forage/metrics/grid_path.hpp"
 
 namespace forage {
 
@@ -134,6 +135,8 @@ class VisibilityGraph {
           using T = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<T, Circle>) {
             add_capsule(s.center, s.center, s.radius + inflation);
+          } else if constexpr (std::is_same_v<T, Grid>) {
+            // shortest_path sends worlds with grids to the lattice search.
           } else if constexpr (std::is_same_v<T, Wall>) {
             const double r = 0.5 * s.thickness + inflation;
             if (s.points.size() == 1) add_capsule(s.points[0], s.points[0], r);
@@ -229,6 +232,17 @@ void OptimalPathParams::validate() const {
 std::optional<OptimalPath> shortest_path(const Aabb& bounds, std::span<const Obstacle> obstacles, Vec2 start,
                                          Vec2 goal, double radius, const OptimalPathParams& params) {
   assert(radius > 0.0 && params.margin >= 0.0 && params.arc_segments >= 8 && params.arc_segments % 2 == 0);
+  // A grid would give the visibility graph a corner per cell: search its lattice instead, at
+  // the finest grid's resolution.
+  const Grid* finest = nullptr;
+  for (const Obstacle& o : obstacles) {
+    const auto* g = std::get_if<Grid>(&o.shape);
+    if (g != nullptr && (finest == nullptr || g->data->resolution < finest->data->resolution)) finest = g;
+  }
+  if (finest != nullptr) {
+    return lattice_shortest_path(bounds, obstacles, start, goal, radius + params.margin, finest->data->resolution,
+                                 finest->origin);
+  }
   const VisibilityGraph graph(bounds, obstacles, radius + params.margin, params.arc_segments);
   return graph.solve(start, goal);
 }

@@ -155,7 +155,7 @@ void validate_polygon(const Polygon& poly, const std::string& field) {
 
 void validate_obstacle(const Obstacle& obstacle, const std::string& path) {
   std::visit(
-      [&path](const auto& s) {
+      [&path, &obstacle](const auto& s) {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, Circle>) {
           require_coordinate(s.center, path + ".center");
@@ -169,6 +169,14 @@ void validate_obstacle(const Obstacle& obstacle, const std::string& path) {
             require_coordinate(s.points[i], field + "[" + std::to_string(i) + "]");
           }
           require_size(s.thickness, path + ".thickness");
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          if (!s.data) throw InputError(path, "a grid needs its cells");
+          require_size(s.data->resolution, path + ".resolution");
+          require_coordinate(s.origin, path + ".origin");
+          require_coordinate(s.origin + s.extent(), path + ".origin");
+          if (obstacle.is_moving()) {
+            throw InputError(path + ".velocity", "a grid never moves: velocity must be [0, 0]");
+          }
         } else {
           validate_polygon(s, path + ".points");
         }

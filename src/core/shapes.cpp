@@ -120,11 +120,18 @@ SurfacePoint closest_point(const Shape& shape, Vec2 p) {
           return closest_on_circle(s, p);
         } else if constexpr (std::is_same_v<T, Wall>) {
           return closest_on_wall(s, p);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          return closest_point_on_grid(s, p, kInf);
         } else {
           return closest_on_polygon(s, p);
         }
       },
       shape);
+}
+
+SurfacePoint closest_point_within(const Shape& shape, Vec2 p, double max_distance) {
+  if (const auto* g = std::get_if<Grid>(&shape)) return closest_point_on_grid(*g, p, max_distance);
+  return closest_point(shape, p);
 }
 
 double signed_distance(const Shape& shape, Vec2 p) {
@@ -143,6 +150,8 @@ Aabb bounding_box(const Shape& shape) {
           return inflated({s.center, s.center}, s.radius);
         } else if constexpr (std::is_same_v<T, Wall>) {
           return inflated(box_of_points(s.points), 0.5 * s.thickness);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          return {s.origin, s.origin + s.extent()};
         } else {
           return box_of_points(s.points);
         }
@@ -157,6 +166,8 @@ Shape translated(const Shape& shape, Vec2 offset) {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, Circle>) {
           s.center += offset;
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          s.origin += offset;  // the cells are shared, only the place moves
         } else {
           for (Vec2& q : s.points) q += offset;
         }

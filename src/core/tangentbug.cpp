@@ -133,6 +133,17 @@ RangeScan range_scan(Vec2 origin, std::span<const SensedObstacle> obstacles, dou
   std::vector<Capsule> capsules;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     if (!in_graph(obstacles[k], robots_below)) continue;
+    if (const auto* grid = std::get_if<Grid>(obstacles[k].shape)) {
+      const Grid moved{grid->data, grid->origin + obstacles[k].offset};
+      for (int i = 0; i < rays; ++i) {
+        const double t = ray_grid(moved, origin, dirs[i], inflation, range);
+        if (t < scan.rho[i]) {
+          scan.rho[i] = t;
+          scan.hit[i] = static_cast<int>(k);
+        }
+      }
+      continue;
+    }
     capsules.clear();
     obstacle_capsules(obstacles[k], inflation, capsules);
     for (const Capsule& c : capsules) {

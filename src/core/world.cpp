@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <variant>
 
 namespace forage {
 
@@ -97,7 +98,10 @@ void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out)
     } else {
       i = moving_ids_[b++];
     }
-    const SurfacePoint s = closest_point(i, p, t);
+    const Obstacle& o = obstacles_[i];
+    // A grid is static and may be huge: look no further than the range.
+    const SurfacePoint s = std::holds_alternative<Grid>(o.shape) ? closest_point_within(o.shape, p, range)
+                                                                 : closest_point(i, p, t);
     if (s.distance <= range) out.push_back({i, s});
   }
 }
@@ -106,7 +110,13 @@ double World::clearance(Vec2 p, double range, double t) const {
   std::vector<std::uint32_t>& ids = grid_scratch();
   static_index_.query(query_box(p, range), ids);
   double best = range;
-  for (const std::uint32_t k : ids) best = std::min(best, signed_distance(static_ids_[k], p, t));
+  for (const std::uint32_t k : ids) {
+    const std::uint32_t i = static_ids_[k];
+    const Shape& shape = obstacles_[i].shape;
+    const double d = std::holds_alternative<Grid>(shape) ? closest_point_within(shape, p, best).distance
+                                                         : signed_distance(i, p, t);
+    best = std::min(best, d);
+  }
   for (const std::uint32_t i : moving_ids_) best = std::min(best, signed_distance(i, p, t));
   return best;
 }

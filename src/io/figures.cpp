@@ -16,6 +16,7 @@
 #include "forage/error.hpp"
 #include "forage/io/run_writers.hpp"
 #include "cairo_canvas.hpp"
+#include "grid_image.hpp"
 
 namespace forage::io {
 
@@ -526,7 +527,33 @@ void shape_path(cairo_t* cr, const Axes& a, const Shape& shape, Vec2 offset) {
   if (std::holds_alternative<Polygon>(shape)) cairo_close_path(cr);
 }
 
+/// An occupancy grid as an image under everything else: blocked cells dark grey (the obstacle
+/// colour), unknown free ones light grey, free ones left transparent. Cells of a pixel or more
+/// are sampled nearest-neighbour, so each is a crisp square; smaller ones are filtered, so a wall
+/// one cell thick does not vanish between samples.
+void draw_occupancy(cairo_t* cr, const Page& page, const Grid& grid, Vec2 offset, double alpha) {
+  const GridData& d = *grid.data;
+  cairo_surface_t* image = detail::occupancy_surface(d, alpha);
+  if (image == nullptr) return;
+  const Axes& a = page.axes;
+  const double scale = a.width / (a.x1 - a.x0);
+  const double cell = d.resolution * scale;  // [px]
+  const Vec2 top_left = a.at(grid.origin + offset + Vec2{0.0, d.height * d.resolution});
+  cairo_save(cr);
+  cairo_translate(cr, top_left.x, top_left.y);
+  cairo_scale(cr, cell, cell);
+  cairo_set_source_surface(cr, image, 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), cell >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(image);
+}
+
 void draw_shape(cairo_t* cr, const Page& page, const Shape& shape, Vec2 offset, double alpha) {
+  if (const auto* g = std::get_if<Grid>(&shape)) {
+    draw_occupancy(cr, page, *g, offset, alpha);
+    return;
+  }
   const Axes& a = page.axes;
   set_colour(cr, kObstacle, alpha);
   shape_path(cr, a, shape, offset);

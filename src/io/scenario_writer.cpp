@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include <charconv>
 #include <sstream>
 #include <type_traits>
@@ -50,6 +52,17 @@ void obstacle(YAML::Emitter& e, const Obstacle& o) {
           e << YAML::Key << "points" << YAML::Value;
           points(e, s.points);
           e << YAML::Key << "thickness" << YAML::Value << num(s.thickness);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          // The cells came from a file; the reader resolved its path, and unknown cells were
+          // settled by the unknown key.
+          e << YAML::Key << "type" << YAML::Value << "grid";
+          e << YAML::Key << "file" << YAML::Value << s.data->source;
+          e << YAML::Key << "unknown" << YAML::Value << (s.data->unknown_occupied ? "occupied" : "free");
+          if (std::filesystem::path(s.data->source).extension() == ".map") {
+            e << YAML::Key << "resolution" << YAML::Value << num(s.data->resolution);
+            e << YAML::Key << "origin" << YAML::Value;
+            point(e, s.origin);
+          }
         } else {
           e << YAML::Key << "type" << YAML::Value << "polygon";
           e << YAML::Key << "points" << YAML::Value;

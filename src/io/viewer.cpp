@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "forage/io/figures.hpp"
+#include "grid_image.hpp"
 
 namespace forage::io {
 
@@ -121,7 +122,24 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
     if (o.type === "polygon") ctx.closePath();
   }
 
+  // Occupancy grids arrive as PNG data URLs; the page redraws once each is decoded.
+  for (const o of data.obstacles) {
+    if (o.type !== "grid") continue;
+    o.img = new Image();
+    o.img.onload = () => draw();
+    o.img.src = o.png;
+  }
+
   function drawObstacle(v, o, dx, dy, alpha) {
+    if (o.type === "grid") {
+      if (!o.img || !o.img.complete) return;
+      ctx.globalAlpha = alpha;
+      ctx.imageSmoothingEnabled = o.h * v.s < 1;
+      ctx.drawImage(o.img, v.X(o.o[0] + dx), v.Y(o.o[1] + o.n[1] * o.h + dy), o.n[0] * o.h * v.s, o.n[1] * o.h * v.s);
+      ctx.imageSmoothingEnabled = true;
+      ctx.globalAlpha = 1;
+      return;
+    }
     ctx.globalAlpha = alpha;
     shapePath(v, o, dx, dy);
     if (o.type === "wall") {
@@ -404,7 +422,15 @@ std::string run_json(const Scenario& scenario, const Trace& trace) {
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
     const Obstacle& o = scenario.obstacles[i];
     if (i > 0) j += ',';
-    if (const auto* c = std::get_if<Circle>(&o.shape)) {
+    if (const auto* g = std::get_if<Grid>(&o.shape)) {
+      // The cells as a PNG data URL: compact, offline, drawn by the browser in one call.
+      j += "{\"type\":\"grid\",\"o\":";
+      point(j, g->origin);
+      j += ",\"h\":";
+      number(j, g->data->resolution, 6);
+      j += ",\"n\":[" + std::to_string(g->data->width) + "," + std::to_string(g->data->height) + "]";
+      j += ",\"png\":\"data:image/png;base64," + detail::base64(detail::occupancy_png(*g->data)) + "\"";
+    } else if (const auto* c = std::get_if<Circle>(&o.shape)) {
       j += "{\"type\":\"circle\",\"c\":";
       point(j, c->center);
       j += ",\"r\":";

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "forage/geometry/grid.hpp"
 #include "forage/geometry/vec2.hpp"
 
 namespace forage {
@@ -28,7 +29,8 @@ struct Polygon {
   std::vector<Vec2> points;  ///< vertices, >= 3 [m]
 };
 
-using Shape = std::variant<Circle, Wall, Polygon>;
+/// Grid (geometry/grid.hpp): an occupancy grid, the union of its blocked cells' squares.
+using Shape = std::variant<Circle, Wall, Polygon, Grid>;
 
 /// Axis-aligned box [min, max].
 struct Aabb {
@@ -60,6 +62,26 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b);
 bool inside_polygon(std::span<const Vec2> vertices, Vec2 p);
 
 SurfacePoint closest_point(const Shape& shape, Vec2 p);
+/// closest_point, but a shape whose surface is farther than max_distance from p may report
+/// distance +inf instead; for a grid this keeps a query's cost within max_distance.
+SurfacePoint closest_point_within(const Shape& shape, Vec2 p, double max_distance);
+
+/// The closest point of the grid's blocked squares to p and its signed distance (< 0 inside a
+/// blocked square: minus the distance to the nearest free square or to the outside of the
+/// grid, searched up to kGridDepthSearch cells). When no blocked square lies within
+/// max_distance of p, the distance is +inf and the point is p.
+SurfacePoint closest_point_on_grid(const Grid& grid, Vec2 p, double max_distance);
+/// A lower bound on the distance from p to the nearest blocked square, in O(1) [m]; <= 0 when
+/// p may be in one.
+double grid_distance_lower_bound(const Grid& grid, Vec2 p);
+inline constexpr std::int32_t kGridDepthSearch = 64;
+/// The first t in [0, range] at which o + t u (u a unit vector) comes within `inflation` of a
+/// blocked square, +inf if none: sphere tracing over the exact distance, with the O(1) bound
+/// while far from every cell, so the cost depends on range / resolution only. A hit is
+/// reported once within 2% of a cell of the grown surface (a ray grazing along it at less
+/// than that counts as a hit). From a start already that close, a ray heading away from the
+/// nearest cell leaves it; one heading towards it hits at 0.
+double ray_grid(const Grid& grid, Vec2 o, Vec2 u, double inflation, double range);
 double signed_distance(const Shape& shape, Vec2 p);
 Aabb bounding_box(const Shape& shape);
 /// The shape moved by offset.
