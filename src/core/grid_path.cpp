@@ -114,13 +114,23 @@ std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<c
   const World world(bounds, std::move(fixed));
   auto point_free = [&](Vec2 p) { return contains(bounds, p) && world.clearance(p, clearance, 0.0) >= clearance; };
   if (!point_free(start) || !point_free(goal)) return std::nullopt;
+  // Sphere tracing along the segment: the clearance is 1-Lipschitz, so a step of (c - clearance)
+  // skips no contact; steps of at least a thousandth of a cell bound the work, and so any
+  // overlap missed to that much.
+  const double look = clearance + cell;
+  const double min_step = 1e-3 * cell;
   auto segment_free = [&](Vec2 a, Vec2 b) {
     const double len = distance(a, b);
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / (cell / 8.0))));
-    for (int k = 1; k < steps; ++k) {
-      if (!point_free(a + (b - a) * (static_cast<double>(k) / steps))) return false;
+    if (len == 0.0) return point_free(a);
+    const Vec2 u = (b - a) / len;
+    for (double t = 0.0;;) {
+      const Vec2 p = t < len ? a + u * t : b;
+      if (!contains(bounds, p)) return false;
+      const double c = world.clearance(p, look, 0.0);
+      if (c < clearance) return false;
+      if (t >= len) return true;
+      t = std::min(len, t + std::max(c - clearance, min_step));
     }
-    return true;
   };
   if (segment_free(start, goal)) return OptimalPath{distance(start, goal), {start, goal}};
 
@@ -173,16 +183,39 @@ std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<c
   raw.push_back(start);
   std::reverse(raw.begin(), raw.end());
   // Pull the string: from each kept point, on along the path while the straight way stays free.
-  OptimalPath path;
-  path.points.push_back(raw.front());
+  std::vector<Vec2> pts{raw.front()};
   std::size_t a = 0;
   while (a + 1 < raw.size()) {
     std::size_t b = a + 1;
     while (b + 1 < raw.size() && segment_free(raw[a], raw[b + 1])) ++b;
-    path.points.push_back(raw[b]);
-    path.length += distance(raw[a], raw[b]);
+    pts.push_back(raw[b]);
     a = b;
   }
+  // The corners still sit on cell centres, up to half a cell off the taut path: slide each
+  // towards the chord of its neighbours as far as both its segments stay free (bisection), a
+  // few sweeps, and drop the corners that become unnecessary.
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
+      const Vec2 p = pts[k - 1], q = pts[k + 1], v = pts[k];
+      if (segment_free(p, q)) {
+        pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(k));
+        --k;
+        continue;
+      }
+      const Vec2 target = closest_point_on_segment(v, p, q);
+      double lo = 0.0, hi = 1.0;
+      for (int it = 0; it < 12; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const Vec2 w = v + (target - v) * mid;
+        if (point_free(w) && segment_free(p, w) && segment_free(w, q)) lo = mid;
+        else hi = mid;
+      }
+      pts[k] = v + (target - v) * lo;
+    }
+  }
+  OptimalPath path;
+  path.points = pts;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) path.length += distance(pts[k], pts[k + 1]);
   return path;
 }
 

@@ -527,8 +527,8 @@ void shape_path(cairo_t* cr, const Axes& a, const Shape& shape, Vec2 offset) {
   if (std::holds_alternative<Polygon>(shape)) cairo_close_path(cr);
 }
 
-/// An occupancy grid as an image under everything else: blocked cells dark grey (the obstacle
-/// colour), unknown free ones light grey, free ones left transparent. Cells of a pixel or more
+/// An occupancy grid as an image under everything else: occupied cells dark grey (the obstacle
+/// colour), unknown ones light grey, free ones left transparent. Cells of a pixel or more
 /// are sampled nearest-neighbour, so each is a crisp square; smaller ones are filtered, so a wall
 /// one cell thick does not vanish between samples.
 void draw_occupancy(cairo_t* cr, const Page& page, const Grid& grid, Vec2 offset, double alpha) {

@@ -37,7 +37,7 @@ cairo_surface_t* occupancy_surface(const GridData& d, double alpha) {
     const std::int32_t j = d.height - 1 - row;
     for (std::int32_t i = 0; i < d.width; ++i) {
       const std::size_t k = d.index(i, j);
-      line[i] = d.blocked[k] ? blocked : d.state[k] == CellState::Unknown ? unknown : 0u;
+      line[i] = d.state[k] == CellState::Occupied ? blocked : d.state[k] == CellState::Unknown ? unknown : 0u;
     }
   }
   cairo_surface_mark_dirty(image);

@@ -1,6 +1,7 @@
 #pragma once
-// io-internal: an occupancy grid as a cairo image, for the figures and the viewer: blocked
-// cells dark grey (the obstacle colour), unknown free ones light grey, free ones transparent;
+// io-internal: an occupancy grid as a cairo image, for the figures and the viewer: occupied
+// cells dark grey (the obstacle colour), unknown ones light grey (obstacles or not, as the scenario
+// says), free ones transparent;
 // the image's first row is the grid's top row.
 
 #include <cairo.h>

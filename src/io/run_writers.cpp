@@ -1,4 +1,5 @@
 #include "forage/io/run_writers.hpp"
+#include "forage/io/scenario_loader.hpp"
 
 #include <fmt/format.h>
 
@@ -107,7 +108,7 @@ void write_run_directory(const std::filesystem::path& dir, std::string_view scen
   write("trajectory.csv", [&](std::ostream& s) { write_trajectory_csv(s, trace); });
   write_figures(dir, kAllFigures, scenario, trace);
   write("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); });
-  write_file_atomic(dir / "scenario.yaml", scenario_text);
+  write_file_atomic(dir / "scenario.yaml", with_absolute_grid_paths(scenario_text, scenario));
   // Last: a summary.json present means the run directory is complete.
   write("summary.json", [&](std::ostream& s) { write_summary_json(s, summary); });
 }

@@ -1,4 +1,5 @@
 #include "forage/io/scenario_loader.hpp"
+#include "forage/io/grid_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <system_error>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace forage::io {
@@ -159,6 +161,8 @@ class Reader {
  public:
   explicit Reader(const std::string& file) : file_(file) {}
 
+  const std::string& file() const { return file_; }
+
   [[noreturn]] void fail(const std::string& field, const YAML::Mark& mark, const std::string& message) const {
     if (mark.is_null()) throw ScenarioError(file_, field, 0, 0, message);
     throw ScenarioError(file_, field, mark.line + 1, mark.column + 1, message);
@@ -267,7 +271,8 @@ class Reader {
 
 constexpr std::string_view kTopKeys[] = {"name",  "description", "bounds",  "goal",  "obstacles", "robots",
                                          "robot", "sensor",      "planner", "swarm", "sim"};
-constexpr std::string_view kObstacleTypes[] = {"circle", "wall", "polygon"};
+constexpr std::string_view kObstacleTypes[] = {"circle", "wall", "polygon", "grid"};
+constexpr std::string_view kGridKeys[] = {"type", "file", "unknown", "resolution", "origin", "velocity"};
 constexpr std::string_view kCircleKeys[] = {"type", "center", "radius", "velocity"};
 constexpr std::string_view kWallKeys[] = {"type", "points", "thickness", "velocity"};
 constexpr std::string_view kPolygonKeys[] = {"type", "points", "velocity"};
@@ -281,6 +286,37 @@ std::vector<Vec2> read_points(const Reader& r, const Field& f) {
   std::vector<Vec2> points;
   for (const Field& item : r.list(f, "a list of points [[x, y], ...]")) points.push_back(r.point(item));
   return points;
+}
+
+// {type: grid, file: PATH, unknown: occupied | free, resolution, origin}: PATH relative to the
+// scenario file. An error in the grid's own files is reported on the `file` key, naming them.
+Grid read_grid(const Reader& r, const Map& m) {
+  const Field file_field = r.require(m, "file");
+  const std::string name = r.string(file_field);
+  if (name.empty()) r.fail(file_field, "must name a map file");
+  GridReadOptions options;
+  if (auto u = m.get("unknown")) {
+    const std::string v = r.string(*u);
+    if (v != "occupied" && v != "free") r.fail(*u, "must be occupied or free, got " + describe(u->node));
+    options.unknown_occupied = v == "occupied";
+  }
+  std::filesystem::path path = name;
+  if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
+  if (path.extension() != ".map") {
+    for (const std::string_view key : {"resolution", "origin"}) {
+      if (auto f = m.get(key)) r.fail(*f, "only a MovingAI .map takes " + std::string(key) + ": a map_server map has its own");
+    }
+  }
+  if (auto f = m.get("resolution")) {
+    options.resolution = r.number(*f);
+    if (!(*options.resolution > 0.0)) r.fail(*f, "must be > 0, got " + describe(f->node));
+  }
+  if (auto f = m.get("origin")) options.origin = r.point(*f);
+  try {
+    return read_grid_file(path.lexically_normal(), options);
+  } catch (const ScenarioError& e) {
+    r.fail(file_field, e.what());
+  }
 }
 
 Obstacle read_obstacle(const Reader& r, const Field& f) {
@@ -300,9 +336,12 @@ Obstacle read_obstacle(const Reader& r, const Field& f) {
   } else if (type == "polygon") {
     r.only(m, kPolygonKeys, "a polygon");
     obstacle.shape = Polygon{.points = read_points(r, r.require(m, "points"))};
+  } else if (type == "grid") {
+    r.only(m, kGridKeys, "a grid");
+    obstacle.shape = read_grid(r, m);
   } else {
     r.fail(type_field,
-           "unknown obstacle type " + describe(type_field.node) + " (known: circle, wall, polygon)");
+           "unknown obstacle type " + describe(type_field.node) + " (known: circle, wall, polygon, grid)");
   }
   if (auto v = m.get("velocity")) obstacle.velocity = r.point(*v);
   return obstacle;
@@ -353,12 +392,25 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   Scenario s;
   s.name = r.string(r.require(m, "name"));
   if (auto f = m.get("description")) s.description = r.string(*f);
-  const std::vector<double> b =
-      r.numbers(r.require(m, "bounds"), 4, "a list of 4 numbers [xmin, ymin, xmax, ymax]");
-  s.bounds = {{b[0], b[1]}, {b[2], b[3]}};
   if (auto f = m.get("goal")) s.goal = r.point(*f);
   if (auto f = m.get("obstacles")) {
     for (const Field& item : r.list(*f, "a list of obstacles")) s.obstacles.push_back(read_obstacle(r, item));
+  }
+  if (auto f = m.get("bounds")) {
+    const std::vector<double> b = r.numbers(*f, 4, "a list of 4 numbers [xmin, ymin, xmax, ymax]");
+    s.bounds = {{b[0], b[1]}, {b[2], b[3]}};
+  } else {
+    // Grids give the extent: the union of their boxes.
+    bool any = false;
+    for (const Obstacle& o : s.obstacles) {
+      if (!std::holds_alternative<Grid>(o.shape)) continue;
+      const Aabb box = bounding_box(o.shape);
+      s.bounds = any ? Aabb{{std::min(s.bounds.min.x, box.min.x), std::min(s.bounds.min.y, box.min.y)},
+                            {std::max(s.bounds.max.x, box.max.x), std::max(s.bounds.max.y, box.max.y)}}
+                     : box;
+      any = true;
+    }
+    if (!any) r.fail(child_path(m.self().path, "bounds"), m.self().mark, "required key is missing (only a grid can stand in for it)");
   }
   for (const Field& item : r.list(r.require(m, "robots"), "a list of robots")) {
     s.robots.push_back(read_robot_spec(r, item));
@@ -519,6 +571,53 @@ Scenario load_scenario(const std::filesystem::path& path) {
     throw ScenarioError(path.string(), "", 0, 0, std::string("cannot read the file: ") + e.what());
   }
   return parse_scenario(text, path.string());
+}
+
+std::string with_absolute_grid_paths(std::string_view text, const Scenario& scenario) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception&) {
+    return std::string(text);
+  }
+  const YAML::Node obstacles = root.IsMap() ? root["obstacles"] : YAML::Node();
+  if (!obstacles || !obstacles.IsSequence()) return std::string(text);
+  // Splice each grid's resolved path over its `file` value, last first so the earlier
+  // positions stay valid; everything else stays byte for byte as given.
+  struct Edit {
+    std::size_t pos;
+    std::size_t length;
+    std::string value;
+  };
+  std::vector<Edit> edits;
+  for (std::size_t i = 0; i < obstacles.size() && i < scenario.obstacles.size(); ++i) {
+    const auto* grid = std::get_if<Grid>(&scenario.obstacles[i].shape);
+    const YAML::Node item = obstacles[i];
+    if (grid == nullptr || !item.IsMap() || !item["file"] || !item["file"].IsScalar()) continue;
+    const YAML::Node file = item["file"];
+    const std::size_t pos = static_cast<std::size_t>(file.Mark().pos);
+    if (pos >= text.size()) continue;
+    std::size_t length = file.Scalar().size();
+    const char q = text[pos];
+    if (q == '"' || q == '\'') {
+      std::size_t end = pos + 1;
+      while (end < text.size() && text[end] != q) end += text[end] == '\\' && q == '"' ? 2 : 1;
+      length = end + 1 - pos;
+    }
+    if (pos + length > text.size()) continue;
+    std::string absolute = std::filesystem::absolute(grid->data->source).lexically_normal().string();
+    std::string quoted = "\"";
+    for (char c : absolute) {
+      if (c == '"' || c == '\\') quoted += '\\';
+      quoted += c;
+    }
+    quoted += '"';
+    edits.push_back({pos, length, std::move(quoted)});
+  }
+  std::string out(text);
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.pos > b.pos; });
+  for (const Edit& e : edits) out.replace(e.pos, e.length, e.value);
+  return out;
 }
 
 }  // namespace forage::io

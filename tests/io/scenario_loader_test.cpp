@@ -52,7 +52,7 @@ TEST(ScenarioLoader, MissingName) {
 
 TEST(ScenarioLoader, MissingBounds) {
   EXPECT_EQ(error_of("name: a\nrobots: [{name: r1, start: [1, 1]}]\n"),
-            "f.yaml:1:1: bounds: required key is missing");
+            "f.yaml:1:1: bounds: required key is missing (only a grid can stand in for it)");
 }
 
 TEST(ScenarioLoader, MissingRobots) {
@@ -202,7 +202,7 @@ obstacles:
   - {type: box, center: [5, 5]}
 robots: [{name: r1, start: [1, 1]}]
 )"),
-            "f.yaml:5:12: obstacles[0].type: unknown obstacle type 'box' (known: circle, wall, polygon)");
+            "f.yaml:5:12: obstacles[0].type: unknown obstacle type 'box' (known: circle, wall, polygon, grid)");
 }
 
 // Semantics: what validate() rejects, located in the file by its key path.

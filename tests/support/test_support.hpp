@@ -19,6 +19,8 @@
 namespace forage::test {
 
 inline std::filesystem::path source_dir() { return FORAGE_SOURCE_DIR; }
+/// The data from outside the project (maps, benchmarks): ../shared/data beside the source tree.
+inline std::filesystem::path shared_data() { return FORAGE_SHARED_DATA; }
 
 inline std::vector<std::filesystem::path> thesis_scenarios() {
   std::vector<std::filesystem::path> files;

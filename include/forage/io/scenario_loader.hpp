@@ -34,6 +34,12 @@ Scenario parse_scenario(std::string_view text, const std::string& file);
 /// Reads, parses and validates a scenario file. A missing or unreadable file is a ScenarioError.
 Scenario load_scenario(const std::filesystem::path& path);
 
+/// The scenario text with the `file` of every grid obstacle replaced by the absolute path the
+/// loader resolved (a double-quoted scalar), the rest byte for byte as given: what a run
+/// directory keeps as scenario.yaml, so that it loads from anywhere. Text without grids comes
+/// back unchanged.
+std::string with_absolute_grid_paths(std::string_view text, const Scenario& scenario);
+
 /// Reads a whole file as text; throws ScenarioError naming it when it cannot.
 std::string read_text_file(const std::filesystem::path& path);
 

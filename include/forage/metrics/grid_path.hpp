@@ -29,7 +29,8 @@ struct OptimalPath;
 /// The shortest path of a disc whose centre keeps `clearance` from every static obstacle,
 /// inside bounds, found on a lattice of cells of side `cell` aligned with `anchor`: A* over
 /// the cell centres whose clearance holds (octile moves, no corner cutting), then the corners
-/// pulled tight where a straight segment keeps the clearance (checked every cell / 8). An upper
+/// pulled tight where a straight segment keeps the clearance (sphere tracing, so a segment may
+/// graze an obstacle by at most cell / 1000). An upper
 /// bound on the true shortest length, within a few percent of it for cells small beside the
 /// gaps. none when no path is found.
 std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<const Obstacle> obstacles, Vec2 start,
