@@ -1,12 +1,13 @@
 # The two commands of the README, and the rest of the developer loop.
-#   make run    set-up, Release build, the thesis and beyond scenarios with the default planner into out/
+#   make run    set-up, Release build, the thesis, beyond and maps scenarios with the default planner into out/
 #   make test   set-up, build, ctest
 #   make bench  set-up, build, Google Benchmark microbenchmarks
 
 BUILD ?= build
 JOBS ?= 2
 FORAGE := $(BUILD)/forage
-SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml)) $(sort $(wildcard scenarios/beyond/*.yaml))
+SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml)) $(sort $(wildcard scenarios/beyond/*.yaml)) \
+             $(sort $(wildcard scenarios/maps/*.yaml))
 
 .PHONY: all setup build run test bench clean
 

@@ -35,5 +35,43 @@ void BM_Sensing(benchmark::State& state) {
 }
 BENCHMARK(BM_Sensing)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000);
 
+// Sensing on an occupancy grid of 0.05 m cells, 20% of them blocked in 1 m blocks, from 200 x
+// 200 to 4,000 x 4,000 cells (10 m to 200 m a side), with a 5 m sensor: the distance transform
+// and the per-column runs keep one query within the range, so the cost must stay flat. (The
+// 4,000 x 4,000 grid takes about 150 MB and a few seconds to build.)
+void BM_GridSensing(benchmark::State& state) {
+  const auto n = static_cast<std::int32_t>(state.range(0));
+  const double h = 0.05;
+  std::vector<CellState> cells(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), CellState::Free);
+  std::mt19937_64 rng(5);
+  const std::int32_t block = 20;  // cells: 1 m
+  for (std::int32_t by = 0; by < n / block; ++by) {
+    for (std::int32_t bx = 0; bx < n / block; ++bx) {
+      if (rng() % 5 != 0) continue;
+      for (std::int32_t j = by * block; j < (by + 1) * block; ++j) {
+        for (std::int32_t i = bx * block; i < (bx + 1) * block; ++i) cells[static_cast<std::size_t>(j) * n + i] = CellState::Occupied;
+      }
+    }
+  }
+  const Grid grid{make_grid_data(n, n, h, std::move(cells), true), {}};
+  const double side = n * h;
+  const World world({{0.0, 0.0}, {side, side}}, {Obstacle{grid, {}}});
+  std::vector<Vec2> queries(1024);
+  for (Vec2& q : queries) {
+    q = {side * static_cast<double>(rng() >> 11) * 0x1.0p-53, side * static_cast<double>(rng() >> 11) * 0x1.0p-53};
+  }
+  std::vector<ObstacleHit> hits;
+  std::size_t k = 0, seen = 0;
+  for (auto _ : state) {
+    world.query(queries[k++ & 1023], 5.0, 0.0, hits);
+    seen += hits.size();
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["cells"] = static_cast<double>(n) * n;
+  state.counters["sensed_per_query"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_GridSensing)->Arg(200)->Arg(4000)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace forage

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "commands.hpp"
@@ -67,6 +68,9 @@ std::vector<std::string> split_commas(const std::string& text) {
 
 struct BenchArgs {
   std::vector<std::string> scenarios;
+  std::string scen;
+  std::string tasks;
+  std::size_t swarm = 1;
   std::string planners;
   std::string seeds = "1-100";
   int threads = 0;
@@ -78,6 +82,14 @@ struct BenchArgs {
 int bench(const BenchArgs& a) {
   io::BenchOptions options;
   options.scenarios = io::expand_scenario_paths(a.scenarios);
+  if (!a.scen.empty()) {
+    io::ScenSource source{.file = a.scen, .swarm = a.swarm};
+    if (!a.tasks.empty()) std::tie(source.first, source.last) = as_usage([&] { return io::parse_tasks(a.tasks); });
+    options.scen.push_back(source);
+  } else if (!a.tasks.empty() || a.swarm != 1) {
+    throw UsageError("--tasks and --swarm go with --scen");
+  }
+  if (options.scenarios.empty() && options.scen.empty()) throw UsageError("give --scenarios or --scen");
   if (a.planners.empty()) {
     for (std::string_view p : planner_names()) options.planners.emplace_back(p);
   } else {
@@ -100,7 +112,11 @@ int bench(const BenchArgs& a) {
 Action add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x planner x seed in parallel, with a report");
-  cmd->add_option("--scenarios", a->scenarios, "Scenario files, or directories of *.yaml")->required();
+  cmd->add_option("--scenarios", a->scenarios, "Scenario files, or directories of *.yaml");
+  cmd->add_option("--scen", a->scen, "A MovingAI .scen file: each task a robot from cell centre to cell centre");
+  cmd->add_option("--tasks", a->tasks, "With --scen: the tasks A-B (0-based, inclusive; default all)");
+  cmd->add_option("--swarm", a->swarm, "With --scen: N consecutive tasks as one run of N robots (default 1)")
+      ->check(CLI::PositiveNumber);
   std::string planners;
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : ",") + std::string(n);
   cmd->add_option("--planners", a->planners, "Comma-separated planners (default " + planners + ")");

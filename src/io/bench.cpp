@@ -131,6 +131,7 @@ class RunsAppender {
 struct LoadedScenario {
   std::filesystem::path file;
   Scenario scenario;
+  std::vector<std::optional<double>> scen_optimal;  ///< per robot, for --scen tasks
 };
 
 std::vector<LoadedScenario> load_all(const BenchOptions& options) {
@@ -152,13 +153,25 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
         throw ScenarioError(file.string(), e.field() == "planner.name" ? "--planners" : e.field(), 0, 0, e.what());
       }
     }
-    out.push_back({file, std::move(s)});
+    out.push_back({file, std::move(s), {}});
+  }
+  for (const ScenSource& source : options.scen) {
+    for (ScenScenario& t : scen_scenarios(source)) {
+      if (auto [it, fresh] = names.emplace(t.scenario.name, source.file); !fresh) {
+        throw ScenarioError(source.file.string(), "name", 0, 0,
+                            "scenario name '" + t.scenario.name + "' is also the name of " + it->second.string() +
+                                ": runs.csv keys runs by name");
+      }
+      out.push_back({source.file, std::move(t.scenario),
+                     std::vector<std::optional<double>>(t.scen_optimal.begin(), t.scen_optimal.end())});
+    }
   }
   return out;
 }
 
 std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, std::uint64_t seed,
-                              const std::vector<std::optional<double>>& optimal) {
+                              const std::vector<std::optional<double>>& optimal,
+                              const std::vector<std::optional<double>>& scen_optimal) {
   Scenario s = base;
   if (planner != s.planner.name) s.planner = PlannerConfig{.name = planner, .params = {}};
   s.sim.seed = seed;
@@ -183,7 +196,8 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
                  .virtual_obstacles = r.virtual_obstacles,
                  .min_clearance = r.min_clearance,
                  .steps = trace.robots[i].steps,
-                 .cpu_seconds = cpu};
+                 .cpu_seconds = cpu,
+                 .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt};
     if (r.status == RobotStatus::Reached && optimal[i] && *optimal[i] > 0.0) {
       row.length_ratio = r.path_length / *optimal[i];
     }
@@ -212,6 +226,12 @@ std::vector<BenchRow> prepare_resume(const std::filesystem::path& path, const st
   if (file.torn || rows < file.rows.size()) {
     std::filesystem::resize_file(path, keep);
     file.rows.resize(rows);
+  }
+  if (file.old_header) {
+    // Rows are appended in the new layout: rewrite the old ones in it first (the column blank).
+    std::string text = std::string(kRunsHeader) + "\n";
+    for (const BenchRow& r : file.rows) text += format_row(r);
+    write_file_atomic(path, text);
   }
   return std::move(file.rows);
 }
@@ -259,6 +279,7 @@ BenchSummary run_bench(const BenchOptions& options) {
     if (!listed.insert(p).second) throw InputError("--planners", "planner '" + p + "' is listed twice");
   }
   if (options.planners.empty()) throw InputError("--planners", "no planner given");
+  if (options.scenarios.empty() && options.scen.empty()) throw InputError("--scenarios", "no scenario given: --scenarios or --scen");
   if (options.seeds.empty()) throw InputError("--seeds", "no seed given");
   if (options.threads < 0) throw InputError("--threads", "must be >= 1");
 
@@ -315,7 +336,7 @@ BenchSummary run_bench(const BenchOptions& options) {
         for (std::size_t k = range.begin(); k != range.end(); ++k) {
           const BenchJob& j = pending[k];
           const std::vector<BenchRow> rows = run_one(scenarios[j.scenario].scenario, options.planners[j.planner],
-                                                     j.seed, optimal[j.scenario]);
+                                                     j.seed, optimal[j.scenario], scenarios[j.scenario].scen_optimal);
           std::string text;
           for (const BenchRow& r : rows) text += format_row(r);
           const std::lock_guard<std::mutex> guard(lock);

@@ -15,7 +15,7 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 14;
+constexpr std::size_t kColumns = 15;
 
 void put_text(std::string& out, const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) {
@@ -117,11 +117,17 @@ Record next_record(std::string_view text, std::size_t pos) {
 std::string format_row(const BenchRow& r) {
   std::string out = result_part(r);
   put_real(out, r.cpu_seconds);
+  out += ',';
+  put_optional(out, r.scen_optimal_length);
   out += '\n';
   return out;
 }
 
-std::string row_result(const BenchRow& r) { return result_part(r); }
+std::string row_result(const BenchRow& r) {
+  std::string out = result_part(r);
+  put_optional(out, r.scen_optimal_length);
+  return out;
+}
 
 RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   RunsFile out;
@@ -133,10 +139,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   }
   std::string joined;
   for (std::size_t k = 0; k < header.fields.size(); ++k) joined += (k ? "," : "") + header.fields[k];
-  if (joined != kRunsHeader) {
+  const bool v1 = joined == kRunsHeaderV1;
+  const std::size_t columns = v1 ? kColumns - 1 : kColumns;
+  if (joined != kRunsHeader && !v1) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
   out.header_end = header.end;
+  out.old_header = v1;
   std::size_t pos = header.end;
   int line = 1;
   while (pos < text.size()) {
@@ -148,8 +157,8 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     }
     pos = rec.end;
     const auto bad = [&](const std::string& what) { throw ScenarioError(file, "", line, 0, what); };
-    if (rec.fields.size() != kColumns) {
-      bad("a row needs " + std::to_string(kColumns) + " fields, got " + std::to_string(rec.fields.size()));
+    if (rec.fields.size() != columns) {
+      bad("a row needs " + std::to_string(columns) + " fields, got " + std::to_string(rec.fields.size()));
     }
     const auto& f = rec.fields;
     BenchRow r;
@@ -176,6 +185,7 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     real(11, "min_clearance", r.min_clearance);
     if (!parse_number(f[12], r.steps)) bad("steps: not a count: '" + f[12] + "'");
     real(13, "cpu_seconds", r.cpu_seconds);
+    if (!v1) optional_real(14, "scen_optimal_length", r.scen_optimal_length);
     out.rows.push_back(std::move(r));
     out.ends.push_back(rec.end);
   }

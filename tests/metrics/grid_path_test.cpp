@@ -83,3 +83,21 @@ TEST(LatticePath, AroundAWallOfCells) {
 
 }  // namespace
 }  // namespace forage
+
+namespace forage {
+namespace {
+
+// The demos on real maps are solvable: every robot has a finite optimal length.
+TEST(MapDemos, EveryRobotHasAPath) {
+  for (const char* name : {"depot-fleet", "warehouse-fleet"}) {
+    const Scenario s = io::load_scenario(test::source_dir() / "scenarios" / "maps" / (std::string(name) + ".yaml"));
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      const auto length = optimal_length(s, i);
+      ASSERT_TRUE(length) << name << " robot " << s.robots[i].name;
+      EXPECT_GT(*length, 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace forage

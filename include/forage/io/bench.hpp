@@ -17,7 +17,10 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "forage/world/scenario.hpp"
 
 namespace forage::io {
 
@@ -37,9 +40,15 @@ struct BenchRow {
   double min_clearance = 0.0;            ///< [m]
   std::uint64_t steps = 0;               ///< ticks the robot was active
   double cpu_seconds = 0.0;              ///< thread CPU time of the whole run, on every robot's row [s]
+  std::optional<double> scen_optimal_length;  ///< [m]; a MovingAI task's own octile length (--scen), else none
 };
 
 inline constexpr std::string_view kRunsHeader =
+    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,local_minima,"
+    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length";
+/// The header of a runs.csv written before scen_optimal_length: still read (the column blank),
+/// and rewritten with the new header before a bench appends to it.
+inline constexpr std::string_view kRunsHeaderV1 =
     "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,local_minima,"
     "virtual_obstacles,min_clearance,steps,cpu_seconds";
 
@@ -56,6 +65,7 @@ struct RunsFile {
   std::vector<std::size_t> ends;  ///< byte offset just past each row's line
   std::size_t header_end = 0;     ///< byte offset just past the header line; 0 = empty file
   bool torn = false;              ///< the text ends with an unterminated line, left out of rows
+  bool old_header = false;        ///< written with kRunsHeaderV1
 };
 
 /// Parses runs.csv text. Throws ScenarioError (file, line) for a wrong header or a bad row
@@ -162,8 +172,35 @@ std::vector<BenchJob> bench_jobs(std::size_t scenarios, std::size_t planners, st
 /// any *.yaml.
 std::vector<std::filesystem::path> expand_scenario_paths(std::span<const std::string> paths);
 
+/// Tasks of a MovingAI .scen file run as scenarios (--scen FILE [--tasks A-B] [--swarm N]).
+/// Each task is a robot from the centre of its start cell to the centre of its goal cell, on
+/// the map the .scen names (relative to it) at 1 m a cell; `swarm` consecutive tasks make one
+/// run. The robot and sensor scale with the cell side h: radius 0.25 h (a disc below 0.5 h
+/// passes every octile move without corner cutting, and 0.25 h leaves room to steer in a
+/// corridor one cell wide), wheel base 0.5 h, sensor range 8 h, goal tolerance 0.5 h (half a
+/// cell); the rest is default. Scenario k is named "<scen file stem>-<index of its first task>".
+struct ScenSource {
+  std::filesystem::path file;
+  std::size_t first = 0;  ///< first task, 0-based, inclusive
+  std::size_t last = static_cast<std::size_t>(-1);  ///< last task, inclusive; clamped to the file
+  std::size_t swarm = 1;  ///< tasks per run, >= 1
+};
+
+struct ScenScenario {
+  Scenario scenario;
+  std::vector<double> scen_optimal;  ///< per robot: the file's optimal length x h [m]
+};
+
+/// The scenarios of source, validated. Throws ScenarioError naming the .scen file (and line)
+/// or the map.
+std::vector<ScenScenario> scen_scenarios(const ScenSource& source);
+
+/// "A-B" (0-based, inclusive) or "A". Throws InputError (field "--tasks").
+std::pair<std::size_t, std::size_t> parse_tasks(std::string_view text);
+
 struct BenchOptions {
   std::vector<std::filesystem::path> scenarios;  ///< files
+  std::vector<ScenSource> scen;                  ///< MovingAI tasks, after the files
   std::vector<std::string> planners;             ///< known planner names, each once
   std::vector<std::uint64_t> seeds;
   int threads = 0;   ///< worker threads, >= 1; 0 = one per core
