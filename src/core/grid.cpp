@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "forage/geometry/grid.hpp"
 #include "forage/geometry/shapes.hpp"
@@ -144,7 +145,8 @@ std::vector<double> squared_distance_transform(std::int32_t width, std::int32_t 
 }
 
 std::shared_ptr<const GridData> make_grid_data(std::int32_t width, std::int32_t height, double resolution,
-                                               std::vector<CellState> cells, bool unknown_occupied) {
+                                               std::vector<CellState> cells, bool unknown_occupied,
+                                               std::string source) {
   assert(width > 0 && height > 0 && width <= kMaxGridSide && height <= kMaxGridSide);
   assert(std::int64_t{width} * height <= kMaxGridCells);
   assert(resolution > 0.0 && cells.size() == std::size_t(width) * std::size_t(height));
@@ -153,6 +155,7 @@ std::shared_ptr<const GridData> make_grid_data(std::int32_t width, std::int32_t 
   g->width = width;
   g->height = height;
   g->unknown_occupied = unknown_occupied;
+  g->source = std::move(source);
   g->state = std::move(cells);
   const std::size_t n = g->state.size();
   g->blocked.resize(n);
@@ -194,7 +197,7 @@ double grid_distance_lower_bound(const Grid& g, Vec2 p) {
   if (!std::isfinite(e)) return kInf;
   // |p - c| >= |q - c| - |p - q| for the clamped cell's centre q, and a square reaches sqrt(2)/2
   // nearer than its centre; the float table is rounded, hence the small slack.
-  const double off = std::hypot(u.ux - (ci + 0.5), u.uy - (cj + 0.5));
+  const double off = std::sqrt((u.ux - (ci + 0.5)) * (u.ux - (ci + 0.5)) + (u.uy - (cj + 0.5)) * (u.uy - (cj + 0.5)));
   return (e * (1.0 - 1e-6) - 1e-6 - off - 0.5 * std::numbers::sqrt2) * d.resolution;
 }
 
@@ -209,7 +212,7 @@ SurfacePoint closest_point_on_grid(const Grid& g, Vec2 p, double max_distance) {
   }
   const double e = d.edt[d.index(ci, cj)];
   if (!std::isfinite(e)) return {p, kInf};
-  const double off = std::hypot(u.ux - (ci + 0.5), u.uy - (cj + 0.5));
+  const double off = std::sqrt((u.ux - (ci + 0.5)) * (u.ux - (ci + 0.5)) + (u.uy - (cj + 0.5)) * (u.uy - (cj + 0.5)));
   // The nearest blocked centre is within off + e of p, and its square nearer still.
   double limit = off + e * (1.0 + 1e-6) + 1e-6;
   const double lower = e * (1.0 - 1e-6) - 1e-6 - off - 0.5 * std::numbers::sqrt2;
@@ -264,22 +267,23 @@ SurfacePoint closest_point_on_grid(const Grid& g, Vec2 p, double max_distance) {
 double ray_grid(const Grid& g, Vec2 o, Vec2 u, double inflation, double range) {
   const double h = g.data->resolution;
   const double eps = 0.02 * h;
-  const double near = inflation + 4.0 * h;
+  const double near = inflation + 2.0 * h;
   double t = 0.0;
   bool leaving = false;
   double last = kInf;
   // A cap on the steps keeps a pathological graze bounded; it ends as a hit, the safe side.
   for (int step = 0; step < 4096 && t <= range; ++step) {
     const Vec2 p = o + u * t;
+    // The O(1) bound while it is clearly clear; the exact distance only near the grown surface.
     const double lb = grid_distance_lower_bound(g, p) - inflation;
-    if (lb > 2.0 * h) {
+    if (lb > 0.25 * h) {
       t += lb;
       leaving = false;
       continue;
     }
     const SurfacePoint s = closest_point_on_grid(g, p, near);
     if (!std::isfinite(s.distance)) {
-      t += 4.0 * h;
+      t += 2.0 * h;
       leaving = false;
       continue;
     }

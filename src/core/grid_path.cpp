@@ -31,12 +31,11 @@ struct Search {
   double total = kInf;
 };
 
-template <class EndCost, class Heuristic>
-Search astar(std::int32_t w, std::int32_t h, const std::vector<std::uint8_t>& free,
-             std::span<const std::pair<std::uint32_t, double>> sources, const EndCost& end_cost,
-             const Heuristic& heuristic) {
+template <class Free, class EndCost, class Heuristic>
+Search astar(std::int32_t w, std::int32_t h, const Free& free, std::span<const std::pair<std::uint32_t, double>> sources,
+             const EndCost& end_cost, const Heuristic& heuristic) {
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  const std::size_t n = free.size();
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   Search s;
   s.g.assign(n, kInf);
   s.parent.assign(n, kNone);
@@ -66,8 +65,8 @@ Search astar(std::int32_t w, std::int32_t h, const std::vector<std::uint8_t>& fr
       const std::int32_t nx = x + kDx[m], ny = y + kDy[m];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       const std::uint32_t v = static_cast<std::uint32_t>(ny * w + nx);
-      if (!free[v] || closed[v]) continue;
-      if (m >= 4 && (!free[static_cast<std::size_t>(y * w + nx)] || !free[static_cast<std::size_t>(ny * w + x)])) {
+      if (closed[v] || !free(v)) continue;
+      if (m >= 4 && (!free(static_cast<std::uint32_t>(y * w + nx)) || !free(static_cast<std::uint32_t>(ny * w + x)))) {
         continue;
       }
       const double d = s.g[u] + (m >= 4 ? kSqrt2 : 1.0);
@@ -89,8 +88,7 @@ std::optional<double> octile_distance(const GridData& grid, Cell start, Cell goa
   if (!inside(start) || !inside(goal) || grid.is_blocked(start.x, start.y) || grid.is_blocked(goal.x, goal.y)) {
     return std::nullopt;
   }
-  std::vector<std::uint8_t> free(grid.blocked.size());
-  for (std::size_t k = 0; k < free.size(); ++k) free[k] = grid.blocked[k] ? 0 : 1;
+  auto free = [&](std::uint32_t k) { return grid.blocked[k] == 0; };
   const std::uint32_t target = static_cast<std::uint32_t>(grid.index(goal.x, goal.y));
   const std::pair<std::uint32_t, double> source{static_cast<std::uint32_t>(grid.index(start.x, start.y)), 0.0};
   // The octile distance ignoring walls: a consistent heuristic for octile moves.
@@ -143,8 +141,13 @@ std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<c
   auto center = [&](std::uint32_t k) {
     return Vec2{x0 + (k % std::uint32_t(w) + 0.5) * cell, y0 + (k / std::uint32_t(w) + 0.5) * cell};
   };
-  std::vector<std::uint8_t> free(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  for (std::size_t k = 0; k < free.size(); ++k) free[k] = point_free(center(static_cast<std::uint32_t>(k))) ? 1 : 0;
+  // Whether a centre keeps the clearance, found when the search first asks (most of a big map
+  // it never does): 0 unknown, 1 free, 2 not.
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  auto free = [&](std::uint32_t k) {
+    if (state[k] == 0) state[k] = point_free(center(k)) ? 1 : 2;
+    return state[k] == 1;
+  };
 
   // Start and goal join the lattice through the free centres around them that they see.
   auto cell_of = [&](Vec2 p) {
@@ -158,7 +161,7 @@ std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<c
       for (std::int32_t x = cx - 1; x <= cx + 1; ++x) {
         if (x < 0 || y < 0 || x >= w || y >= h) continue;
         const auto k = static_cast<std::uint32_t>(y * w + x);
-        if (free[k] && segment_free(p, center(k))) out.push_back({k, distance(p, center(k)) / cell});
+        if (free(k) && segment_free(p, center(k))) out.push_back({k, distance(p, center(k)) / cell});
       }
     }
     return out;

@@ -296,10 +296,8 @@ Grid read_map_server(const std::filesystem::path& file, const GridReadOptions& o
       cells[static_cast<std::size_t>(j) * img.width + i] = c;
     }
   }
-  auto data = std::const_pointer_cast<GridData>(
-      make_grid_data(img.width, img.height, resolution, std::move(cells), options.unknown_occupied));
-  data->source = file.string();
-  return Grid{data, {o[0], o[1]}};
+  return Grid{make_grid_data(img.width, img.height, resolution, std::move(cells), options.unknown_occupied, file.string()),
+              {o[0], o[1]}};
 }
 
 // --- MovingAI -----------------------------------------------------------------------------------
@@ -360,10 +358,9 @@ Grid read_movingai_map(const std::filesystem::path& file, const GridReadOptions&
     }
   }
   const double resolution = options.resolution.value_or(1.0);
-  auto data = std::const_pointer_cast<GridData>(make_grid_data(static_cast<std::int32_t>(w), static_cast<std::int32_t>(h),
-                                                               resolution, std::move(cells), options.unknown_occupied));
-  data->source = file.string();
-  return Grid{data, options.origin.value_or(Vec2{})};
+  return Grid{make_grid_data(static_cast<std::int32_t>(w), static_cast<std::int32_t>(h), resolution, std::move(cells),
+                             options.unknown_occupied, file.string()),
+              options.origin.value_or(Vec2{})};
 }
 
 }  // namespace

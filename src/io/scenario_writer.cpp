@@ -53,10 +53,10 @@ void obstacle(YAML::Emitter& e, const Obstacle& o) {
           points(e, s.points);
           e << YAML::Key << "thickness" << YAML::Value << num(s.thickness);
         } else if constexpr (std::is_same_v<T, Grid>) {
-          // The cells came from a file; the reader resolved its path, and unknown cells were
-          // settled by the unknown key.
+          // The cells came from a file: its path made absolute, so the text loads from anywhere.
           e << YAML::Key << "type" << YAML::Value << "grid";
-          e << YAML::Key << "file" << YAML::Value << s.data->source;
+          e << YAML::Key << "file" << YAML::Value
+            << std::filesystem::absolute(s.data->source).lexically_normal().string();
           e << YAML::Key << "unknown" << YAML::Value << (s.data->unknown_occupied ? "occupied" : "free");
           if (std::filesystem::path(s.data->source).extension() == ".map") {
             e << YAML::Key << "resolution" << YAML::Value << num(s.data->resolution);

@@ -13,6 +13,7 @@
 
 #include "forage/geometry/shapes.hpp"
 #include "forage/io/scenario_loader.hpp"
+#include "forage/io/scenario_writer.hpp"
 #include "test_support.hpp"
 
 namespace forage::io {
@@ -239,6 +240,26 @@ TEST_F(BadGrid, ScenarioWithoutBoundsTakesTheGridsExtent) {
                               "robots: [{name: r, start: [0.5, 1.5], goal: [2.5, 1.5]}]\nrobot: {radius: 0.2}\n",
                               (dir / "s.yaml").string()),
                ScenarioError);
+}
+
+TEST(GridWriter, AScenarioWithAGridWritesAndReadsBack) {
+  const auto dir = test::temp_dir("grid-writer");
+  std::ofstream(dir / "g.map") << "type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n";
+  const Scenario s = parse_scenario(
+      "name: a\nobstacles:\n  - {type: grid, file: g.map, resolution: 2, origin: [-1, 0], unknown: free}\n"
+      "robots: [{name: r, start: [0, 3], goal: [4, 3]}]\nrobot: {radius: 0.5}\n",
+      (dir / "s.yaml").string());
+  const std::string text = scenario_yaml(s);
+  EXPECT_NE(text.find("type: grid"), std::string::npos) << text;
+  // Read back from elsewhere: the path written is the one the reader resolved.
+  const Scenario back = parse_scenario(text, "/elsewhere/t.yaml");
+  const auto& g = std::get<Grid>(back.obstacles[0].shape);
+  EXPECT_EQ(g.origin, (Vec2{-1, 0}));
+  EXPECT_EQ(g.data->resolution, 2.0);
+  EXPECT_FALSE(g.data->unknown_occupied);
+  EXPECT_EQ(g.data->blocked, std::get<Grid>(s.obstacles[0].shape).data->blocked);
+  EXPECT_EQ(back.bounds.min, s.bounds.min);
+  EXPECT_EQ(back.bounds.max, s.bounds.max);
 }
 
 }  // namespace

@@ -29,6 +29,16 @@ TEST(Determinism, OneAndManyThreadsGiveByteIdenticalTrajectories) {
   }
 }
 
+TEST(Determinism, AGridWorldGivesByteIdenticalTrajectoriesOnOneAndTwoThreads) {
+  // The Nav2 depot with its eight robots: the grid's tables are shared by every thread's queries.
+  Scenario s = io::load_scenario(test::source_dir() / "scenarios" / "maps" / "depot-fleet.yaml");
+  s.sim.max_time = 30.0;
+  const std::string serial = csv_with(s, nullptr);
+  EXPECT_EQ(csv_with(s, nullptr), serial);
+  const auto executor = io::make_parallel_executor(2);
+  EXPECT_EQ(csv_with(s, executor.get()), serial);
+}
+
 TEST(Determinism, ThinnedRecordingKeepsTheMeasures) {
   const Scenario s = test::with_planner(test::thesis("swarm-sharing"), "swbfo", 2);
   Simulation full(s);

@@ -71,9 +71,10 @@ struct Grid {
 
 /// Builds the tables of a grid. cells is row-major with row 0 at the bottom, width * height
 /// long; 0 < width, height <= kMaxGridSide, width * height <= kMaxGridCells, resolution > 0
-/// (asserted: readers check them and name the file).
+/// (asserted: readers check them and name the file). source: GridData::source.
 std::shared_ptr<const GridData> make_grid_data(std::int32_t width, std::int32_t height, double resolution,
-                                               std::vector<CellState> cells, bool unknown_occupied);
+                                               std::vector<CellState> cells, bool unknown_occupied,
+                                               std::string source = {});
 
 /// Squared Euclidean distance transform of a row-major grid (Felzenszwalb & Huttenlocher 2012):
 /// out[k] = min over blocked cells c of |cell k - c|^2 [cells^2], or +inf when none is blocked.

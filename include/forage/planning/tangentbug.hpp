@@ -27,7 +27,9 @@
 // keeps to obstacles that touch the followed one once grown, and a guard in every mode keeps
 // the body from heading into an obstacle closer than follow_distance / 2. Other robots:
 // robot i waits for those above it and treats those below it as obstacles of the graph, so
-// two robots never wait for each other.
+// two robots never wait for each other. An occupancy grid is one sensed obstacle: its rays are
+// cast against the cells themselves within the range (ray_grid, geometry/shapes.hpp), and as it
+// has no capsules it touches no other obstacle for following's purposes.
 
 #include <optional>
 #include <span>
