@@ -667,6 +667,26 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
                     cairo_rectangle(c, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
                     cairo_fill(c);
                   }});
+  bool any_unknown = false;
+  for (const Obstacle& o : run.scenario.obstacles) {
+    if (const auto* g = std::get_if<Grid>(&o.shape)) {
+      any_unknown = any_unknown || std::find(g->data->state.begin(), g->data->state.end(), CellState::Unknown) !=
+                                       g->data->state.end();
+    }
+  }
+  if (any_unknown) {
+    const bool blocked = [&] {
+      for (const Obstacle& o : run.scenario.obstacles) {
+        if (const auto* g = std::get_if<Grid>(&o.shape)) return g->data->unknown_occupied;
+      }
+      return true;
+    }();
+    keys.push_back({blocked ? "unknown (occupied)" : "unknown (free)", [u](cairo_t* c, Vec2 p) {
+                      set_colour(c, rgb("#c8c8c8"));
+                      cairo_rectangle(c, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+                      cairo_fill(c);
+                    }});
+  }
   if (any_moving) {
     keys.push_back({"moving: start, end", [u](cairo_t* c, Vec2 p) {
                       set_colour(c, kObstacle, 0.25);
