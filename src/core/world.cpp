@@ -99,9 +99,11 @@ void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out)
       i = moving_ids_[b++];
     }
     const Obstacle& o = obstacles_[i];
-    // A grid is static and may be huge: look no further than the range.
-    const SurfacePoint s = std::holds_alternative<Grid>(o.shape) ? closest_point_within(o.shape, p, range)
-                                                                 : closest_point(i, p, t);
+    // A grid may be huge: look no further than the range. (A scenario's grids are static; one
+    // moved in code goes the general way.)
+    const SurfacePoint s = std::holds_alternative<Grid>(o.shape) && !o.is_moving()
+                               ? closest_point_within(o.shape, p, range)
+                               : closest_point(i, p, t);
     if (s.distance <= range) out.push_back({i, s});
   }
 }

@@ -42,6 +42,18 @@ void check_size(const std::filesystem::path& file, const std::string& field, std
   }
 }
 
+std::string read_bytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(file, "", "no such file");
+  if (std::filesystem::is_directory(file, ec)) fail(file, "", "is a directory, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(file, "", "cannot open the file for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) fail(file, "", "cannot read the file");
+  return std::move(s).str();
+}
+
 // --- images -------------------------------------------------------------------------------
 
 // An image as map_server sees it: per pixel the mean of the colour channels on 0..255 and
@@ -125,6 +137,9 @@ Image read_pgm(const std::filesystem::path& file, const std::string& bytes) {
 }
 
 Image read_png(const std::filesystem::path& file) {
+  // cairo reports a file that is no PNG at all as "out of memory": look at the signature first.
+  const std::string head = read_bytes(file).substr(0, 8);
+  if (head != std::string("\x89PNG\r\n\x1a\n", 8)) fail(file, "", "not a PNG image: the file lacks the PNG signature");
   cairo_surface_t* s = cairo_image_surface_create_from_png(file.c_str());
   const cairo_status_t status = cairo_surface_status(s);
   if (status != CAIRO_STATUS_SUCCESS) {
@@ -168,18 +183,6 @@ Image read_png(const std::filesystem::path& file) {
   }
   cairo_surface_destroy(s);
   return img;
-}
-
-std::string read_bytes(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(file, "", "no such file");
-  if (std::filesystem::is_directory(file, ec)) fail(file, "", "is a directory, not a file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(file, "", "cannot open the file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) fail(file, "", "cannot read the file");
-  return std::move(s).str();
 }
 
 // --- map_server YAML --------------------------------------------------------------------------
@@ -290,8 +293,8 @@ Grid read_map_server(const std::filesystem::path& file, const GridReadOptions& o
         const double p = (255.0 - v) / 255.0;
         c = p > occupied ? CellState::Occupied : p < free ? CellState::Free : CellState::Unknown;
         // scale gives partial occupancy between the thresholds; forage has none and keeps them
-        // unknown, as it does a transparent pixel.
-        if (mode == Mode::Scale && !img.opaque[k] && c != CellState::Occupied) c = CellState::Unknown;
+        // unknown. A transparent pixel is unknown in scale mode, whatever its colour (Nav2).
+        if (mode == Mode::Scale && !img.opaque[k]) c = CellState::Unknown;
       }
       cells[static_cast<std::size_t>(j) * img.width + i] = c;
     }

@@ -242,6 +242,72 @@ TEST_F(BadGrid, ScenarioWithoutBoundsTakesTheGridsExtent) {
                ScenarioError);
 }
 
+// A minimal PNG writer (stored deflate blocks, no compression), so the test needs no image
+// library: 8-bit, colour type 0 (grey), 2 (RGB) or 6 (RGBA).
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+std::string png(int w, int h, int colour_type, const std::vector<std::uint8_t>& samples) {
+  const int channels = colour_type == 0 ? 1 : colour_type == 2 ? 3 : 4;
+  std::string raw;
+  for (int y = 0; y < h; ++y) {
+    raw += '\0';  // filter: none
+    for (int k = 0; k < w * channels; ++k) raw += static_cast<char>(samples[static_cast<std::size_t>(y * w * channels + k)]);
+  }
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  std::string z = "\x78\x01";
+  z += '\x01';  // one final stored block
+  const auto n = static_cast<std::uint16_t>(raw.size());
+  z += static_cast<char>(n & 0xFF);
+  z += static_cast<char>(n >> 8);
+  z += static_cast<char>(~n & 0xFF);
+  z += static_cast<char>((~n >> 8) & 0xFF);
+  z += raw + be32((b << 16) | a);
+  const std::string ihdr = be32(static_cast<std::uint32_t>(w)) + be32(static_cast<std::uint32_t>(h)) + std::string{8, static_cast<char>(colour_type), 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+TEST_F(BadGrid, PngImagesAsMapServerReadsThem) {
+  // Grey, 3 x 2: top row black, grey 127, white; bottom row white, white, black.
+  std::ofstream(dir / "g.png", std::ios::binary) << png(3, 2, 0, {0, 127, 255, 255, 255, 0});
+  const Grid g = read_grid_file(write("g.yaml", yaml("g.png")));
+  ASSERT_EQ(g.data->width, 3);
+  ASSERT_EQ(g.data->height, 2);
+  // The first row of the image is the top row of the grid (row 1).
+  EXPECT_EQ(g.data->state[g.data->index(0, 1)], CellState::Occupied);
+  EXPECT_EQ(g.data->state[g.data->index(1, 1)], CellState::Unknown);
+  EXPECT_EQ(g.data->state[g.data->index(2, 1)], CellState::Free);
+  EXPECT_EQ(g.data->state[g.data->index(2, 0)], CellState::Occupied);
+  // RGB: the mean of the channels, (0 + 0 + 255) / 3 = 85, p = 0.667 > 0.65: occupied.
+  std::ofstream(dir / "c.png", std::ios::binary) << png(2, 1, 2, {0, 0, 255, 250, 250, 250});
+  const Grid c = read_grid_file(write("c.yaml", yaml("c.png")));
+  EXPECT_EQ(c.data->state[0], CellState::Occupied);
+  EXPECT_EQ(c.data->state[1], CellState::Free);
+  // RGBA in scale mode: a transparent white pixel is unknown; opaque white free.
+  std::ofstream(dir / "a.png", std::ios::binary) << png(2, 1, 6, {255, 255, 255, 0, 255, 255, 255, 255});
+  const Grid t = read_grid_file(write("a.yaml", yaml("a.png") + "mode: scale\n"));
+  EXPECT_EQ(t.data->state[0], CellState::Unknown);
+  EXPECT_EQ(t.data->state[1], CellState::Free);
+  // Not a PNG.
+  std::ofstream(dir / "bad.png", std::ios::binary) << "not an image";
+  EXPECT_EQ(error_of(write("bad.yaml", yaml("bad.png"))), "bad.png: not a PNG image: the file lacks the PNG signature");
+}
+
 TEST(GridWriter, AScenarioWithAGridWritesAndReadsBack) {
   const auto dir = test::temp_dir("grid-writer");
   std::ofstream(dir / "g.map") << "type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n";
