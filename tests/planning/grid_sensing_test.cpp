@@ -7,7 +7,11 @@
 
 #include "forage/geometry/grid.hpp"
 #include "forage/planning/memory_map.hpp"
+#include "forage/planning/registry.hpp"
 #include "forage/planning/tangentbug.hpp"
+#include "forage/metrics/metrics.hpp"
+#include "forage/sim/simulation.hpp"
+#include "test_support.hpp"
 
 namespace forage {
 namespace {
@@ -78,6 +82,27 @@ TEST(GridSensing, TangentBugRaysMeetTheCellsAsTheyMeetPolygons) {
     }
   }
   EXPECT_GT(hits, 100);
+}
+
+// Every planner on a real grid world: MovingAI's room map, rooms of 3 x 3 cells with doors, at
+// 1 m a cell, a robot of radius 0.25 m with a 8 m sensor (the bench's --scen robot). Whatever the
+// outcome with today's parameters, no planner drives into a cell and every trace is physically
+// valid.
+TEST(GridSensing, EveryPlannerDrivesAGridWorldWithoutCollision) {
+  const auto dir = test::temp_dir("grid-planners");
+  const std::string map = (test::shared_data() / "movingai" / "room-32-32-4.map").string();
+  for (const std::string_view planner : planner_names()) {
+    const Scenario s = io::parse_scenario(
+        "name: room\nobstacles:\n  - {type: grid, file: \"" + map + "\"}\n"
+        "robot: {radius: 0.25, wheel_base: 0.5}\nsensor: {range: 8}\nsim: {max_time: 40, goal_tolerance: 0.5}\n"
+        "robots:\n  - {name: a, start: [1.5, 29.5], goal: [10.5, 25.5]}\n"
+        "planner: {name: " + std::string(planner) + "}\n",
+        (dir / "room.yaml").string());
+    Simulation sim(s);
+    const Trace& trace = sim.run();
+    EXPECT_NE(trace.robots[0].status, RobotStatus::Collided) << planner;
+    for (const Violation& v : check_physical_validity(s, sim.world(), trace)) ADD_FAILURE() << planner << ": " << v.what;
+  }
 }
 
 }  // namespace
