@@ -284,7 +284,7 @@ Scenario generate_rooms(std::uint64_t seed, double scale) {
                                   scale_text + ". A 10 x 8 room of scale " + scale_text +
                                   " m, a partition with one door 2.5-4 body diameters wide, boxes.";
   // Centimetres at scale 1, proportionally finer or coarser at others.
-  const auto q = [&](double v) { return std::round(v / (0.01 * S)) * 0.01 * S; };
+  const auto q = [&](double v) { return std::round(std::round(v / (0.01 * S)) * S * 1e4) / 1e6; };
   const auto qp = [&](Vec2 p) { return Vec2{q(p.x), q(p.y)}; };
   return first_acceptable(seed, "rooms", [&](Random& rng) {
     const double w = 10.0 * S, h = 8.0 * S;

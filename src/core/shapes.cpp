@@ -131,6 +131,21 @@ double swept_distance(const Shape& shape, Vec2 a, Vec2 b) {
     }
     return d - 0.5 * w->thickness;
   }
+  if (const auto* g = std::get_if<Grid>(&shape)) {
+    // Samples a quarter cell apart: a point between two lies within an eighth of a cell of one,
+    // so the least sample less that is a lower bound. Beyond 16 cells and the segment's length the
+    // distance is +inf: further than any margin asks.
+    const double h = g->data->resolution;
+    const double length = distance(a, b);
+    const int n = std::max(1, static_cast<int>(std::ceil(length / (0.25 * h))));
+    const double spacing = length / n;
+    double d = kInf;
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 q = a + (b - a) * (static_cast<double>(k) / n);
+      d = std::min(d, closest_point_on_grid(*g, q, length + 16.0 * h).distance);
+    }
+    return d - 0.5 * spacing;
+  }
   const auto& poly = std::get<Polygon>(shape);
   // Inside at an end: that end's (negative) distance. Outside at both: the segment enters the
   // polygon only through an edge, so the least distance to the edges is the answer, 0 if it
@@ -151,11 +166,18 @@ SurfacePoint closest_point(const Shape& shape, Vec2 p) {
           return closest_on_circle(s, p);
         } else if constexpr (std::is_same_v<T, Wall>) {
           return closest_on_wall(s, p);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          return closest_point_on_grid(s, p, kInf);
         } else {
           return closest_on_polygon(s, p);
         }
       },
       shape);
+}
+
+SurfacePoint closest_point_within(const Shape& shape, Vec2 p, double max_distance) {
+  if (const auto* g = std::get_if<Grid>(&shape)) return closest_point_on_grid(*g, p, max_distance);
+  return closest_point(shape, p);
 }
 
 double signed_distance(const Shape& shape, Vec2 p) {
@@ -174,6 +196,8 @@ Aabb bounding_box(const Shape& shape) {
           return inflated({s.center, s.center}, s.radius);
         } else if constexpr (std::is_same_v<T, Wall>) {
           return inflated(box_of_points(s.points), 0.5 * s.thickness);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          return {s.origin, s.origin + s.extent()};
         } else {
           return box_of_points(s.points);
         }
@@ -188,6 +212,8 @@ Shape translated(const Shape& shape, Vec2 offset) {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, Circle>) {
           s.center += offset;
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          s.origin += offset;  // the cells are shared, only the place moves
         } else {
           for (Vec2& q : s.points) q += offset;
         }

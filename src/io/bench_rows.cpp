@@ -15,7 +15,8 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 16;
+constexpr std::size_t kColumns = 17;
+constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score and scen_optimal_length
 
 void put_text(std::string& out, const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) {
@@ -121,11 +122,17 @@ Record next_record(std::string_view text, std::size_t pos) {
 std::string format_row(const BenchRow& r) {
   std::string out = result_part(r);
   put_real(out, r.cpu_seconds);
+  out += ',';
+  put_optional(out, r.scen_optimal_length);
   out += '\n';
   return out;
 }
 
-std::string row_result(const BenchRow& r) { return result_part(r); }
+std::string row_result(const BenchRow& r) {
+  std::string out = result_part(r);
+  put_optional(out, r.scen_optimal_length);
+  return out;
+}
 
 RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   RunsFile out;
@@ -137,10 +144,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   }
   std::string joined;
   for (std::size_t k = 0; k < header.fields.size(); ++k) joined += (k ? "," : "") + header.fields[k];
-  if (joined != kRunsHeader) {
+  const bool v1 = joined == kRunsHeaderV1;
+  const std::size_t columns = v1 ? kColumnsV1 : kColumns;
+  if (joined != kRunsHeader && !v1) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
   out.header_end = header.end;
+  out.old_header = v1;
   std::size_t pos = header.end;
   int line = 1;
   while (pos < text.size()) {
@@ -152,8 +162,8 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     }
     pos = rec.end;
     const auto bad = [&](const std::string& what) { throw ScenarioError(file, "", line, 0, what); };
-    if (rec.fields.size() != kColumns) {
-      bad("a row needs " + std::to_string(kColumns) + " fields, got " + std::to_string(rec.fields.size()));
+    if (rec.fields.size() != columns) {
+      bad("a row needs " + std::to_string(columns) + " fields, got " + std::to_string(rec.fields.size()));
     }
     const auto& f = rec.fields;
     BenchRow r;
@@ -175,13 +185,18 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     real(6, "path_length", r.path_length);
     optional_real(7, "optimal_length", r.optimal_length);
     optional_real(8, "length_ratio", r.length_ratio);
-    optional_real(9, "time_ratio", r.time_ratio);
-    optional_real(10, "score", r.score);
-    if (!parse_number(f[11], r.local_minima)) bad("local_minima: not a count: '" + f[11] + "'");
-    if (!parse_number(f[12], r.virtual_obstacles)) bad("virtual_obstacles: not a count: '" + f[12] + "'");
-    real(13, "min_clearance", r.min_clearance);
-    if (!parse_number(f[14], r.steps)) bad("steps: not a count: '" + f[14] + "'");
-    real(15, "cpu_seconds", r.cpu_seconds);
+    // A V1 file lacks time_ratio and score after length_ratio: its later columns sit two left.
+    const std::size_t o = v1 ? 0 : 2;
+    if (!v1) {
+      optional_real(9, "time_ratio", r.time_ratio);
+      optional_real(10, "score", r.score);
+    }
+    if (!parse_number(f[9 + o], r.local_minima)) bad("local_minima: not a count: '" + f[9 + o] + "'");
+    if (!parse_number(f[10 + o], r.virtual_obstacles)) bad("virtual_obstacles: not a count: '" + f[10 + o] + "'");
+    real(11 + o, "min_clearance", r.min_clearance);
+    if (!parse_number(f[12 + o], r.steps)) bad("steps: not a count: '" + f[12 + o] + "'");
+    real(13 + o, "cpu_seconds", r.cpu_seconds);
+    if (!v1) optional_real(16, "scen_optimal_length", r.scen_optimal_length);
     out.rows.push_back(std::move(r));
     out.ends.push_back(rec.end);
   }

@@ -16,6 +16,7 @@
 #include "forage/error.hpp"
 #include "forage/io/run_writers.hpp"
 #include "cairo_canvas.hpp"
+#include "grid_image.hpp"
 
 namespace forage::io {
 
@@ -526,7 +527,33 @@ void shape_path(cairo_t* cr, const Axes& a, const Shape& shape, Vec2 offset) {
   if (std::holds_alternative<Polygon>(shape)) cairo_close_path(cr);
 }
 
+/// An occupancy grid as an image under everything else: occupied cells dark grey (the obstacle
+/// colour), unknown ones light grey, free ones left transparent. Cells of a pixel or more
+/// are sampled nearest-neighbour, so each is a crisp square; smaller ones are filtered, so a wall
+/// one cell thick does not vanish between samples.
+void draw_occupancy(cairo_t* cr, const Page& page, const Grid& grid, Vec2 offset, double alpha) {
+  const GridData& d = *grid.data;
+  cairo_surface_t* image = detail::occupancy_surface(d, alpha);
+  if (image == nullptr) return;
+  const Axes& a = page.axes;
+  const double scale = a.width / (a.x1 - a.x0);
+  const double cell = d.resolution * scale;  // [px]
+  const Vec2 top_left = a.at(grid.origin + offset + Vec2{0.0, d.height * d.resolution});
+  cairo_save(cr);
+  cairo_translate(cr, top_left.x, top_left.y);
+  cairo_scale(cr, cell, cell);
+  cairo_set_source_surface(cr, image, 0.0, 0.0);
+  cairo_pattern_set_filter(cairo_get_source(cr), cell >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(image);
+}
+
 void draw_shape(cairo_t* cr, const Page& page, const Shape& shape, Vec2 offset, double alpha) {
+  if (const auto* g = std::get_if<Grid>(&shape)) {
+    draw_occupancy(cr, page, *g, offset, alpha);
+    return;
+  }
   const Axes& a = page.axes;
   set_colour(cr, kObstacle, alpha);
   shape_path(cr, a, shape, offset);
@@ -640,6 +667,26 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
                     cairo_rectangle(c, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
                     cairo_fill(c);
                   }});
+  bool any_unknown = false;
+  for (const Obstacle& o : run.scenario.obstacles) {
+    if (const auto* g = std::get_if<Grid>(&o.shape)) {
+      any_unknown = any_unknown || std::find(g->data->state.begin(), g->data->state.end(), CellState::Unknown) !=
+                                       g->data->state.end();
+    }
+  }
+  if (any_unknown) {
+    const bool blocked = [&] {
+      for (const Obstacle& o : run.scenario.obstacles) {
+        if (const auto* g = std::get_if<Grid>(&o.shape)) return g->data->unknown_occupied;
+      }
+      return true;
+    }();
+    keys.push_back({blocked ? "unknown (occupied)" : "unknown (free)", [u](cairo_t* c, Vec2 p) {
+                      set_colour(c, rgb("#c8c8c8"));
+                      cairo_rectangle(c, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+                      cairo_fill(c);
+                    }});
+  }
   if (any_moving) {
     keys.push_back({"moving: start, end", [u](cairo_t* c, Vec2 p) {
                       set_colour(c, kObstacle, 0.25);

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include <charconv>
 #include <sstream>
 #include <type_traits>
@@ -50,6 +52,17 @@ void obstacle(YAML::Emitter& e, const Obstacle& o) {
           e << YAML::Key << "points" << YAML::Value;
           points(e, s.points);
           e << YAML::Key << "thickness" << YAML::Value << num(s.thickness);
+        } else if constexpr (std::is_same_v<T, Grid>) {
+          // The cells came from a file: its path made absolute, so the text loads from anywhere.
+          e << YAML::Key << "type" << YAML::Value << "grid";
+          e << YAML::Key << "file" << YAML::Value
+            << std::filesystem::absolute(s.data->source).lexically_normal().string();
+          e << YAML::Key << "unknown" << YAML::Value << (s.data->unknown_occupied ? "occupied" : "free");
+          if (std::filesystem::path(s.data->source).extension() == ".map") {
+            e << YAML::Key << "resolution" << YAML::Value << num(s.data->resolution);
+            e << YAML::Key << "origin" << YAML::Value;
+            point(e, s.origin);
+          }
         } else {
           e << YAML::Key << "type" << YAML::Value << "polygon";
           e << YAML::Key << "points" << YAML::Value;

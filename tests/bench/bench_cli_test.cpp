@@ -95,7 +95,8 @@ TEST_F(BenchCli, ReportRatesAgreeWithRunsCsv) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    ASSERT_EQ(f.size(), 16u) << line;
+    if (!line.empty() && line.back() == ',') f.emplace_back();  // getline drops a last empty field
+    ASSERT_EQ(f.size(), 17u) << line;
     auto& c = counts[f[0] + " | " + f[1]];
     ++c[f[4]];
     ++c["all"];
