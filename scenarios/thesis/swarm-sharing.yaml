@@ -18,8 +18,9 @@ robots:
   - {name: r4, start: [35, -90]}
   - {name: r5, start: [-95, -90]}
   - {name: r6, start: [75, -90]}
-# The thesis's robot keeps 0.5 m from obstacles (the margin of round 1, one radius), and
-# swbfo's memory maps at 0.5 m: the values the thesis claims were measured with
-# (tests/planning/thesis_claims_test.cpp). The defaults, 0.4 radius and half a radius, follow any
-# robot (docs/defaults.md).
-planner: {name: swbfo, margin: 0.5, map_resolution: 0.5}
+# The thesis's W_o (an obstacle's Gaussian falls to 1/e at 3.5 m), the 0.5 m margin of round 1
+# and swbfo's memory map at 0.5 m: the values the thesis claims were measured with
+# (tests/planning/thesis_claims_test.cpp). The defaults for this robot, 0.32 /m^2, 0.2 m and
+# 0.25 m, follow any robot's size (docs/defaults.md); BARN's clutter of small posts needs the
+# narrower Gaussian.
+planner: {name: swbfo, w_obstacle: 0.08, margin: 0.5, map_resolution: 0.5}

@@ -39,7 +39,7 @@ struct BfoParams {
   double bacteria = 100;       ///< candidates per planning step [-], 1..10000; more samples the circle finer, costs linearly
   double step = 1.0;           ///< chemotactic step, the candidate circle's radius [m], > 0; default one body diameter; larger is faster but coarser near obstacles
   double h_obstacle = 1.0;     ///< H_o, height of an obstacle's Gaussian [-], > 0
-  double w_obstacle = 0.08;    ///< W_o, width parameter of an obstacle's Gaussian [1/m^2], > 0; default 0.08 / body diameter^2 (1/e at 3.5 diameters); smaller reacts from further away and closes wider gaps
+  double w_obstacle = 0.08;    ///< W_o, width parameter of an obstacle's Gaussian [1/m^2], > 0; default 0.08 / body diameter^2 (1/e at 3.5 diameters; swbfo's is narrower); smaller reacts from further away and closes wider gaps
   double h_goal = 10.0;        ///< H_g, depth of the goal's Gaussian [-], > 0; larger pulls harder through gaps
   double w_goal = 5e-5;        ///< W_g, width parameter of the goal's Gaussian [1/m^2], > 0; default 5e-5 / body diameter^2: its pull 2·H_g·W_g·D·exp(-W_g·D²) peaks at D = 1/sqrt(2·W_g) = 100 diameters; keep W_g·D² well below 700
   double margin = 0.2;         ///< clearance kept between body and obstacles [m], >= 0; default 0.4 radius: swbfo's guard (planning/safety.hpp) keeps the arcs the segments do not see clear, so no more is needed

@@ -62,6 +62,20 @@ constexpr std::array<ParamSpec<D>, N + M> extend_table(const ParamSpec<B> (&base
   return out;
 }
 
+/// The table with the default rule of one key replaced (a derived planner that wants another
+/// default than its base's).
+template <class P, std::size_t N>
+constexpr std::array<ParamSpec<P>, N> with_rule(std::array<ParamSpec<P>, N> table, std::string_view key,
+                                                std::string_view rule, DeriveRule derive) {
+  for (auto& s : table) {
+    if (s.key == key) {
+      s.rule = rule;
+      s.derive = derive;
+    }
+  }
+  return table;
+}
+
 /// A number as a message shows it: shortest round-trip form, no run of zeros.
 inline std::string param_number(double v) {
   char buf[32];

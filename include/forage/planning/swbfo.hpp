@@ -39,6 +39,7 @@
 namespace forage {
 
 struct SwbfoParams : BfoParams {
+  SwbfoParams() { w_obstacle = 0.32; }  // its own default for the reference robot (kSwbfoParamTable)
   double dis = 10.0;                ///< retreat distance from the trap point along the path [m], > 0; default 10 body diameters; longer escapes deeper pockets per trap
   double vo_radius = 5.0;           ///< radius of a virtual obstacle [m], > 0; default 5 body diameters; larger fills a pocket in fewer traps but may close real gaps
   double progress_window = 60.0;    ///< time within which the distance to the goal must improve [s], > 0; default 120 body times
@@ -66,7 +67,12 @@ inline constexpr ParamSpec<SwbfoParams> kSwbfoOwnParams[] = {
      "radius / 2, within 0.05..10", [](const Scale& s) { return std::clamp(0.5 * s.radius, 0.05, 10.0); }},
     {"unknown_cost", &SwbfoParams::unknown_cost, 1.0, 1e3, false, "-", "cost of unseen ground against seen free ground"},
 };
-inline constexpr auto kSwbfoParamTable = extend_table<SwbfoParams>(kBfoParamTable, kSwbfoOwnParams);
+/// bfo's keys and swbfo's own. swbfo's W_o is four times bfo's (1/e at 1.8 body diameters): the
+/// thesis's width, summed over BARN's hundreds of small posts, pushed swbfo off every narrow way
+/// (docs/defaults.md); bfo keeps the thesis's as the baseline it is.
+inline constexpr auto kSwbfoParamTable =
+    with_rule(extend_table<SwbfoParams>(kBfoParamTable, kSwbfoOwnParams), "w_obstacle", "0.08 / radius^2",
+              [](const Scale& s) { return 0.08 / (s.radius * s.radius); });
 
 /// Thesis eq. 15: the index of the last point of path, walking back from its end, that is more
 /// than dis away from the trap point; 0 when none is (the path's start is then the best there is).
