@@ -32,7 +32,7 @@ double cpu_seconds() {
 }
 
 int run(const RunOptions& opt, bool seed_given) {
-  const std::string text = io::read_text_file(opt.scenario);
+  const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
   Scenario scenario = io::parse_scenario(text, opt.scenario);
   if (!opt.planner.empty() && opt.planner != scenario.planner.name) {
     // Another planner's parameters do not apply: it runs with its defaults.

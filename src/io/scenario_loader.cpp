@@ -1,5 +1,6 @@
 #include "forage/io/scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -441,6 +442,53 @@ YAML::Mark locate(const YAML::Node& root, std::string_view path) {
   return mark;
 }
 
+// Where each document of the stream starts, for the first few documents only. yaml-cpp 0.7.0's
+// parser does not consume a stray ',' outside a flow collection: every further
+// HandleNextDocument returns another empty document at the same place, which is why LoadAll
+// never returns on such a file (yaml-cpp issue #1040, fixed upstream by PR #1319, not in
+// Debian 12). Stopping after a few documents, and at a document that starts where the one
+// before did, bounds the work whatever the text.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The one document of text, or a ScenarioError: none, more than one, or a token the parser
+// would loop on.
+YAML::Node single_document(const Reader& reader, const std::string& text) {
+  DocumentStarts starts;
+  {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    for (int k = 0; k < 3 && parser.HandleNextDocument(starts); ++k) {
+      const std::size_t n = starts.starts.size();
+      if (n >= 2 && starts.starts[n - 1].pos == starts.starts[n - 2].pos) {
+        const YAML::Mark& at = starts.starts[n - 1];
+        const auto pos = static_cast<std::size_t>(std::max(at.pos, 0));
+        const std::string token = pos < text.size() ? text.substr(pos, 1) : std::string();
+        reader.fail("", at, "invalid yaml: unexpected '" + shown(token) + "' where a document should start");
+      }
+    }
+  }
+  if (starts.starts.size() > 1) {
+    reader.fail("", starts.starts[1], "more than one yaml document: a file holds one scenario");
+  }
+  YAML::Node root = YAML::Load(text);
+  if (starts.starts.empty() || root.IsNull()) {
+    reader.fail("", YAML::Mark::null_mark(), "empty file: expected a map with name, bounds and robots");
+  }
+  return root;
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::string file, std::string field, int line, int column,
@@ -453,21 +501,16 @@ ScenarioError::ScenarioError(std::string file, std::string field, int line, int 
 
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   const Reader reader(file);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    root = single_document(reader, std::string(text));
+  } catch (const ScenarioError&) {
+    throw;
   } catch (const YAML::Exception& e) {
     reader.fail("", e.mark, "invalid yaml: " + e.msg);
   } catch (const std::exception& e) {
     reader.fail("", YAML::Mark::null_mark(), std::string("invalid yaml: ") + e.what());
   }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
-    reader.fail("", YAML::Mark::null_mark(), "empty file: expected a map with name, bounds and robots");
-  }
-  if (documents.size() > 1) {
-    reader.fail("", documents[1].Mark(), "more than one yaml document: a file holds one scenario");
-  }
-  const YAML::Node& root = documents[0];
 
   Scenario scenario;
   try {
@@ -491,7 +534,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   return scenario;
 }
 
-std::string read_text_file(const std::filesystem::path& path) {
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
   const std::string file = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -503,16 +546,27 @@ std::string read_text_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(file, "", 0, 0, "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read by chunks up to one byte past the limit, so a device (/dev/zero) or a huge file stops
+  // there instead of filling memory.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= max_bytes) {
+    in.read(chunk, static_cast<std::streamsize>(std::min(sizeof chunk, max_bytes + 1 - text.size())));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    text.append(chunk, got);
+    if (got == 0 || !in) break;
+  }
   if (in.bad()) throw ScenarioError(file, "", 0, 0, "cannot read the file");
-  return std::move(text).str();
+  if (text.size() > max_bytes) {
+    throw ScenarioError(file, "", 0, 0, "too large: more than " + std::to_string(max_bytes) + " bytes");
+  }
+  return text;
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {
   std::string text;
   try {
-    text = read_text_file(path);
+    text = read_text_file(path, kMaxScenarioBytes);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 //   FILE:LINE:COLUMN: KEY.PATH: what is wrong
 // (LINE:COLUMN are 1-based and present whenever yaml-cpp gives a position).
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -34,7 +35,14 @@ Scenario parse_scenario(std::string_view text, const std::string& file);
 /// Reads, parses and validates a scenario file. A missing or unreadable file is a ScenarioError.
 Scenario load_scenario(const std::filesystem::path& path);
 
-/// Reads a whole file as text; throws ScenarioError naming it when it cannot.
-std::string read_text_file(const std::filesystem::path& path);
+/// The largest scenario file read [bytes]: 16 MiB, far above any scenario of the stated
+/// limits written by hand or by `forage generate`, and small enough to parse in seconds.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{16} << 20;
+/// The largest file forage reads back (a run's trajectory.csv, a bench's runs.csv) [bytes].
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 30;
+
+/// Reads a whole file as text; throws ScenarioError naming it when it cannot, or when it holds
+/// more than max_bytes (it reads no further, so a device such as /dev/zero ends too).
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes = kMaxTextFileBytes);
 
 }  // namespace forage::io
