@@ -19,20 +19,37 @@ void LocalBoard::query(std::uint32_t robot, Vec2 p, double range, std::vector<Vi
   }
   out.clear();
   // Centres within range + the largest radius of p, by cell; then the exact rim test, and
-  // publication order restored so that the result equals the default's.
-  const double reach = range + max_radius_;
-  const auto x0 = static_cast<std::int64_t>(std::floor((p.x - reach) / kCell));
-  const auto x1 = static_cast<std::int64_t>(std::floor((p.x + reach) / kCell));
-  const auto y0 = static_cast<std::int64_t>(std::floor((p.y - reach) / kCell));
-  const auto y1 = static_cast<std::int64_t>(std::floor((p.y + reach) / kCell));
+  // publication order restored so that the result equals the default's. The box of cells is
+  // cut to the cells that hold any centre, in doubles before any cast, and when it still holds
+  // more cells than are occupied the occupied ones are visited instead: a query costs at most
+  // the board's cells whatever the range (issue 11.2).
   thread_local std::vector<std::uint32_t> ids;
   ids.clear();
-  for (std::int64_t cx = x0; cx <= x1; ++cx) {
-    for (std::int64_t cy = y0; cy <= y1; ++cy) {
-      const auto it = cells_.find(cell_key(cx, cy));
-      if (it == cells_.end()) continue;
-      for (std::uint32_t k : it->second) {
-        if (distance(p, vos_.all[k].center) - vos_.all[k].radius <= range) ids.push_back(k);
+  if (cells_.empty()) return;
+  const double reach = range + max_radius_;
+  auto cell_range = [](double lo, double hi, std::int64_t min, std::int64_t max) {
+    const double a = std::max(std::floor(lo / kCell), static_cast<double>(min));
+    const double b = std::min(std::floor(hi / kCell), static_cast<double>(max));
+    return std::pair{static_cast<std::int64_t>(a), static_cast<std::int64_t>(std::max(a - 1.0, b))};
+  };
+  const auto [x0, x1] = cell_range(p.x - reach, p.x + reach, min_cx_, max_cx_);
+  const auto [y0, y1] = cell_range(p.y - reach, p.y + reach, min_cy_, max_cy_);
+  auto take = [&](const std::vector<std::uint32_t>& cell) {
+    for (std::uint32_t k : cell) {
+      if (distance(p, vos_.all[k].center) - vos_.all[k].radius <= range) ids.push_back(k);
+    }
+  };
+  const double box_cells = static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
+  if (box_cells > static_cast<double>(cells_.size())) {
+    for (const auto& [key, cell] : cells_) {
+      const std::int64_t cx = key_x(key), cy = key_y(key);
+      if (cx >= x0 && cx <= x1 && cy >= y0 && cy <= y1) take(cell);
+    }
+  } else {
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        const auto it = cells_.find(cell_key(cx, cy));
+        if (it != cells_.end()) take(it->second);
       }
     }
   }
@@ -92,8 +109,12 @@ void LocalBoard::publish(std::span<const VirtualObstacle> items) {
     vos_.publish(v, everyone_knows_all_, params_.share);
     if (everyone_knows_all_) {
       max_radius_ = std::max(max_radius_, v.radius);
-      const auto cx = static_cast<std::int64_t>(std::floor(v.center.x / kCell));
-      const auto cy = static_cast<std::int64_t>(std::floor(v.center.y / kCell));
+      const std::int64_t cx = cell_index(v.center.x);
+      const std::int64_t cy = cell_index(v.center.y);
+      min_cx_ = std::min(min_cx_, cx);
+      max_cx_ = std::max(max_cx_, cx);
+      min_cy_ = std::min(min_cy_, cy);
+      max_cy_ = std::max(max_cy_, cy);
       cells_[cell_key(cx, cy)].push_back(static_cast<std::uint32_t>(vos_.all.size() - 1));
     }
   }

@@ -39,4 +39,12 @@ DiffDriveState integrate(const DiffDriveState& state, WheelCommand command, cons
   return next;
 }
 
+Pose pose_along_step(const Pose& start, const DiffDriveState& next, double wheel_base, double dt, double f) {
+  const double tau = f * dt;
+  const double half = 0.5 * angular_speed(next, wheel_base) * tau;
+  const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+  return {start.position + from_angle(start.yaw + half) * (next.linear_speed() * tau * sinc),
+          wrap_angle(start.yaw + 2.0 * half)};
+}
+
 }  // namespace forage

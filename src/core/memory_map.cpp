@@ -14,9 +14,13 @@ MemoryMap::MemoryMap(const Aabb& bounds, double resolution)
       ny_(std::max<std::int32_t>(1, static_cast<std::int32_t>(std::ceil((bounds.max.y - bounds.min.y) / resolution)))) {}
 
 std::pair<std::int32_t, std::int32_t> MemoryMap::cell_of(Vec2 p) const {
-  const auto ix = static_cast<std::int32_t>(std::floor((p.x - bounds_.min.x) / resolution_));
-  const auto iy = static_cast<std::int32_t>(std::floor((p.y - bounds_.min.y) / resolution_));
-  return {std::clamp(ix, 0, nx_ - 1), std::clamp(iy, 0, ny_ - 1)};
+  // Clamped in doubles, before the cast: a point far outside (p - range for a huge range)
+  // would overflow an int (issue 11.2).
+  auto index = [](double x, double lo, double res, std::int32_t n) {
+    const double i = std::floor((x - lo) / res);
+    return static_cast<std::int32_t>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
+  };
+  return {index(p.x, bounds_.min.x, resolution_, nx_), index(p.y, bounds_.min.y, resolution_, ny_)};
 }
 
 Vec2 MemoryMap::center(std::int32_t ix, std::int32_t iy) const {
@@ -113,6 +117,7 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
 }
 
 void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
+  range = view_range(range);
   const auto [x0, y0] = cell_of(p - Vec2{range, range});
   const auto [x1, y1] = cell_of(p + Vec2{range, range});
   const double range2 = range * range;
@@ -126,7 +131,7 @@ void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
 
 void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>* fresh) {
   const Vec2 p = obs.pose.position;
-  const double range = obs.sensor_range;
+  const double range = view_range(obs.sensor_range);
   const double h = resolution_;
   const double solid = obs.robot_radius - h * 0.5 * std::numbers::sqrt2;
   const double tight = obs.robot_radius + 0.5 * h;
@@ -170,7 +175,9 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   const auto [rx, ry] = map.cell_of(robot);
   std::int32_t lo_x = std::min(gx, rx), lo_y = std::min(gy, ry), hi_x = std::max(gx, rx), hi_y = std::max(gy, ry);
   if (std::isfinite(window)) {
-    const auto grow = static_cast<std::int32_t>(std::ceil(window / map.resolution()));
+    // Never more than the map's width: the window is cut to the arena anyway.
+    const auto grow = static_cast<std::int32_t>(
+        std::min(std::ceil(window / map.resolution()), static_cast<double>(std::max(map.width(), map.height()))));
     lo_x -= grow;
     lo_y -= grow;
     hi_x += grow;

@@ -250,7 +250,7 @@ void validate(const Scenario& s) {
   require_positive(s.robot.wheel_base, "robot.wheel_base");
   require_positive(s.robot.max_wheel_speed, "robot.max_wheel_speed");
   require_positive(s.robot.max_wheel_accel, "robot.max_wheel_accel");
-  require_positive(s.sensor.range, "sensor.range");
+  require_size(s.sensor.range, "sensor.range");
 
   validate_planner(s.planner);
 
@@ -262,6 +262,17 @@ void validate(const Scenario& s) {
   require_positive(s.sim.goal_tolerance, "sim.goal_tolerance");
   if (s.sim.dt > s.sim.max_time) {
     throw InputError("sim.dt", "must be <= sim.max_time (" + num(s.sim.max_time) + "), got " + num(s.sim.dt));
+  }
+  if (s.sim.max_time / s.sim.dt > kMaxTicks) {
+    throw InputError("sim.dt", "too small: a run may last at most " + std::to_string(static_cast<long long>(kMaxTicks)) +
+                                   " ticks, and sim.max_time / sim.dt = " + approx(s.sim.max_time / s.sim.dt));
+  }
+  // The swept collision test looks at points r/2 apart: a bounded number per step.
+  const double reach = s.robot.max_wheel_speed * s.sim.dt;
+  if (!(reach <= kMaxStepRadii * s.robot.radius)) {
+    throw InputError("sim.dt", "too long for the body: one step may drive robot.max_wheel_speed * sim.dt = " +
+                                   approx(reach) + " m, at most " + num(kMaxStepRadii) + " robot radii (" +
+                                   approx(kMaxStepRadii * s.robot.radius) + " m)");
   }
 
   validate_robots(s);

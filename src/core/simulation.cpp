@@ -172,11 +172,27 @@ void Simulation::advance(std::size_t i) {
   a.moved = false;
   a.collided = false;
   if (a.plan_status != PlanStatus::Moving) return;
-  a.state = integrate(a.state, a.command, scenario_.robot, scenario_.sim.dt);
+  const Pose start = a.state.pose;
+  const double dt = scenario_.sim.dt;
+  a.state = integrate(a.state, a.command, scenario_.robot, dt);
   a.moved = true;
-  const Vec2 p = a.state.pose.position;
+  // The body is tested along the swept arc, at points at most r/2 apart (so a wall of any
+  // thickness cannot lie between two of them unseen), with moving obstacles where they are at
+  // each point's time; a long step no longer tunnels. validate() bounds the points per step
+  // (sim.dt against max_wheel_speed and radius). A robot that collides stops where it did.
   const double r = scenario_.robot.radius;
-  a.collided = !contains(world_.bounds(), p) || world_.clearance(p, r, t_ + scenario_.sim.dt) < r;
+  const double travel = std::abs(a.state.linear_speed()) * dt;
+  const auto points = static_cast<int>(std::max(1.0, std::ceil(travel / (0.5 * r))));
+  for (int k = 1; k <= points; ++k) {
+    const double f = static_cast<double>(k) / points;
+    const Pose pose = k == points ? a.state.pose : pose_along_step(start, a.state, scenario_.robot.wheel_base, dt, f);
+    const double t = k == points ? t_ + dt : t_ + f * dt;
+    if (!contains(world_.bounds(), pose.position) || world_.clearance(pose.position, r, t) < r) {
+      a.collided = true;
+      a.state.pose = pose;
+      return;
+    }
+  }
 }
 
 bool Simulation::step() {

@@ -23,6 +23,7 @@
 // The grid is stored in 32 x 32 tiles made on first write, so a robot's memory grows with what
 // it has seen, not with the arena.
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -79,6 +80,13 @@ class MemoryMap {
 
   /// Flags as seen every cell whose centre is within range of p; appends the newly seen to fresh.
   void see(Vec2 p, double range, std::vector<MapCell>* fresh);
+
+  /// sense() and see() map no further than this many cells from the robot, whatever the sensor
+  /// range: the work of one call stays bounded (issue 11.2), and 512 cells is beyond the default
+  /// range (15 m) at the finest resolution (0.05 m).
+  static constexpr double kMaxViewCells = 512.0;
+  /// The range sense() and see() map within, for a sensor range [m].
+  double view_range(double sensor_range) const { return std::min(sensor_range, kMaxViewCells * resolution_); }
 
   /// The box of cells that have any flag: [min_x, min_y] to [max_x, max_y]; empty() if none.
   bool empty() const { return min_x_ > max_x_; }

@@ -36,4 +36,8 @@ inline double angular_speed(const DiffDriveState& s, double wheel_base) {
 DiffDriveState integrate(const DiffDriveState& state, WheelCommand command, const RobotParams& robot,
                          double dt);
 
+/// The pose a fraction f in [0, 1] of the way along the step integrate() drove from start to
+/// next (next's wheel speeds held for dt [s]): the same exact arc, cut at time f·dt.
+Pose pose_along_step(const Pose& start, const DiffDriveState& next, double wheel_base, double dt, double f);
+
 }  // namespace forage

@@ -3,7 +3,10 @@
 // world: planning/memory_map.hpp), behind an interface: in memory now, a network bus later. Planners only read it (through Observation::virtual_obstacles); the simulation
 // writes it in phase 2 of a tick, in robot order, so results never depend on robot order.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -80,7 +83,17 @@ class LocalBoard final : public VirtualObstacleBoard {
     void exchange(const SwarmParams& params, double t, std::span<const Vec2> positions,
                   std::span<const std::uint8_t> in_world);
   };
-  static std::int64_t cell_key(std::int64_t cx, std::int64_t cy) { return cx * 0x100000 + cy; }
+  // Cell coordinates are clamped to +-2^30 (16 m cells: far beyond any coordinate validate()
+  // accepts), so that the key, 32 bits each, never overflows.
+  static constexpr double kMaxCellIndex = 1 << 30;
+  static std::int64_t cell_index(double x) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(x / kCell), -kMaxCellIndex, kMaxCellIndex));
+  }
+  static std::int64_t cell_key(std::int64_t cx, std::int64_t cy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) | static_cast<std::uint32_t>(cy));
+  }
+  static std::int64_t key_x(std::int64_t key) { return key >> 32; }
+  static std::int64_t key_y(std::int64_t key) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(key)); }
   SwarmParams params_;
   bool everyone_knows_all_;
   Channel<VirtualObstacle> vos_;
@@ -88,6 +101,9 @@ class LocalBoard final : public VirtualObstacleBoard {
   // When everyone knows everything: every virtual obstacle binned by the cell of its centre, for query().
   static constexpr double kCell = 16.0;  // [m]
   double max_radius_ = 0.0;
+  // The box of occupied cells.
+  std::int64_t min_cx_ = std::numeric_limits<std::int64_t>::max(), max_cx_ = std::numeric_limits<std::int64_t>::min();
+  std::int64_t min_cy_ = std::numeric_limits<std::int64_t>::max(), max_cy_ = std::numeric_limits<std::int64_t>::min();
   std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells_;
 };
 

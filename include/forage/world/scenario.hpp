@@ -68,6 +68,11 @@ struct Scenario {
 /// Largest coordinate magnitude accepted [m]; beyond it double precision at our tolerances
 /// (1e-9 m) is no longer assured.
 inline constexpr double kMaxCoordinate = 1.0e6;
+/// Most ticks a run may last (sim.max_time / sim.dt): bounds a run's work and its trace.
+inline constexpr double kMaxTicks = 1.0e6;
+/// Longest drive of one step, robot.max_wheel_speed · sim.dt, in robot radii: bounds the points
+/// of the swept collision test (two per radius).
+inline constexpr double kMaxStepRadii = 100.0;
 
 /// Throws InputError for the first rule broken: bounds, positive sizes, point counts,
 /// robot names and goals, starts and goals inside the bounds, starts clear of obstacles,
