@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/planning/registry.hpp"
 
@@ -87,6 +88,7 @@ int bench(const BenchArgs& a) {
   options.shard = as_usage([&] { return io::parse_shard(a.shard); });
   options.threads = a.threads;
   options.out = a.out;
+  io::require_writable_directory(options.out);
   options.quiet = a.quiet;
   options.provenance = {command_line(), io::machine_description()};
   const io::BenchSummary s = as_usage([&] { return io::run_bench(options); });
@@ -121,6 +123,7 @@ Action add_bench_merge_command(CLI::App& app) {
   return [cmd, dirs, out]() {
     if (!*cmd) return -1;
     const std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
+    io::require_writable_directory(*out);
     const std::size_t rows = as_usage([&] {
       return io::merge_bench(paths, *out, {command_line(), io::machine_description()});
     });

@@ -30,6 +30,7 @@ int generate(const GenerateArgs& a, bool size_given) {
   } catch (const InputError& e) {
     throw UsageError(std::string("--size: ") + e.what());
   }
+  io::require_writable_file(a.out);
   io::write_file_atomic(a.out, io::scenario_yaml(s));
   fmt::print("{}: {} obstacles, optimal length {:.1f} m -> {}\n", s.name, s.obstacles.size(),
              optimal_length(s, 0).value_or(0.0), a.out);
@@ -42,7 +43,7 @@ Action add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random, solvable scenario");
   cmd->add_option("kind", a->kind, "forest | traps | maze")->required()->check(CLI::IsMember({"forest", "traps", "maze"}));
-  cmd->add_option("--seed", a->seed, "Random seed")->required()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a->seed, "Random seed")->required()->check(seed_validator());
   cmd->add_option("--size", a->size,
                   fmt::format("forest: discs (default {}), traps: pockets (default {}), maze: cells per side (default {})",
                               kDefaultForestSize, kDefaultTrapsSize, kDefaultMazeSize));

@@ -18,6 +18,7 @@ namespace {
 
 struct RunOptions {
   std::string scenario;
+  bool out_given = false;  ///< --out was on the command line, maybe as ""
   std::string planner;
   std::uint64_t seed = 0;
   std::string out;
@@ -47,19 +48,17 @@ int run(const RunOptions& opt, bool seed_given) {
     throw io::ScenarioError(opt.scenario, where, 0, 0, e.what());
   }
 
-  const std::filesystem::path out =
-      opt.out.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(opt.out);
-  // An output directory that cannot be made is a usage error, found before the run, not after.
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw UsageError("--out " + out.string() + ": cannot create the directory" + (ec ? ": " + ec.message() : ""));
-  }
+  // The scenario's name chooses only a directory under out/, never a path.
+  const std::filesystem::path out = !opt.out_given
+                                        ? std::filesystem::path("out") / io::path_component(scenario.name)
+                                        : std::filesystem::path(opt.out);
+  // An output directory that cannot be made or replaced is a usage error, found before the run.
+  io::RunDirectory run_dir(out);
   const double cpu0 = cpu_seconds();
   Simulation sim(scenario);
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
-  io::write_run_directory(out, text, scenario, trace, summary);
+  io::write_run_directory(run_dir, text, scenario, trace, summary);
 
   std::string outcome;
   for (const auto& r : summary.robots) {
@@ -79,11 +78,15 @@ Action add_run_command(CLI::App& app) {
   std::string planners;
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
   cmd->add_option("--planner", opt->planner, "Planner, overriding the file: " + planners);
-  cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(seed_validator());
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
   cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));
-  return [cmd, opt]() { return *cmd ? run(*opt, cmd->count("--seed") > 0) : -1; };
+  return [cmd, opt]() {
+    if (!*cmd) return -1;
+    opt->out_given = cmd->count("--out") > 0;
+    return run(*opt, cmd->count("--seed") > 0);
+  };
 }
 
 }  // namespace forage::cli

@@ -4,7 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <functional>
+#include <string>
+#include <system_error>
 
 namespace forage::cli {
 
@@ -16,6 +20,21 @@ inline constexpr int kExitBadInput = 2;
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// A seed as in the file (docs/scenario_format.md, "integer"): decimal digits only, at most
+/// 18446744073709551615; CLI11 alone would take hexadecimal and wrap larger numbers.
+inline CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
+          return "must be a decimal integer from 0 to 18446744073709551615, got '" + text.substr(0, 40) + "'";
+        }
+        return {};
+      },
+      "UINT64");
+}
 
 using Action = std::function<int()>;
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "forage/error.hpp"
 #include "forage/io/scenario_loader.hpp"
 
 int main(int argc, char** argv) {
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (const auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
-    fmt::print(stderr, "forage: {} (see forage --help)\n", msg);
+    fmt::print(stderr, "forage: {} (see forage --help)\n", forage::printable_line(msg));
     return kExitBadInput;
   }
 
@@ -36,13 +37,16 @@ int main(int argc, char** argv) {
       if (const int status = action(); status >= 0) return status;
     }
   } catch (const forage::io::ScenarioError& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr, "{}\n", forage::printable_line(e.what()));
+    return kExitBadInput;
+  } catch (const forage::InputError& e) {  // an option's value: --out
+    fmt::print(stderr, "forage: {}\n", forage::printable_line(e.what()));
     return kExitBadInput;
   } catch (const UsageError& e) {
-    fmt::print(stderr, "forage: {}\n", e.what());
+    fmt::print(stderr, "forage: {}\n", forage::printable_line(e.what()));
     return kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "forage: internal error: {}\n", e.what());
+    fmt::print(stderr, "forage: internal error: {}\n", forage::printable_line(e.what()));
     return kExitInternal;
   }
   return kExitInternal;

@@ -4,8 +4,30 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace forage {
+
+/// text as one printable line, for messages: '\n', '\r' and '\t' become spaces, every other
+/// control byte and DEL becomes \xHH (a key or name holding ESC must not drive the terminal).
+inline std::string printable_line(std::string_view text) {
+  constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r' || c == '\t') {
+      out += ' ';
+    } else if (u < 0x20 || u == 0x7f) {
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 class InputError : public std::runtime_error {
  public:

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <variant>
 
 #include "forage/error.hpp"
 #include "forage/planning/registry.hpp"
+#include "forage/world/spatial_index.hpp"
 
 namespace forage {
 
@@ -121,6 +123,9 @@ void validate_polygon(const Polygon& poly, const std::string& field) {
   const std::vector<Vec2>& pts = poly.points;
   const std::size_t n = pts.size();
   if (n < 3) throw InputError(field, "a polygon needs at least 3 points, got " + std::to_string(n));
+  if (n > kMaxShapePoints) {
+    throw InputError(field, "too many points: at most " + std::to_string(kMaxShapePoints) + ", got " + std::to_string(n));
+  }
   for (std::size_t i = 0; i < n; ++i) require_coordinate(pts[i], field + "[" + std::to_string(i) + "]");
   if (pts.front() == pts.back()) {
     throw InputError(field,
@@ -141,8 +146,22 @@ void validate_polygon(const Polygon& poly, const std::string& field) {
     throw InputError(field, "polygon is degenerate: its points enclose zero area");
   }
   // Signed distance relies on a simple polygon; edges that are not neighbours must not meet.
+  // Candidate pairs come from a grid of the edges' boxes (cells about an edge long), in the
+  // order of the pairs (i, j), so the first pair reported is the one a test of all pairs finds.
+  std::vector<Aabb> boxes(n);
+  double length_sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {
+    const Vec2 a = pts[i], b = pts[(i + 1) % n];
+    boxes[i] = {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+    length_sum += std::max(b.x - a.x, a.x - b.x) + std::max(b.y - a.y, a.y - b.y);
+  }
+  const GridIndex edges(boxes, std::max(length_sum / static_cast<double>(n), 1e-9 * std::max(extent, 1e-300)));
+  std::vector<std::uint32_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    edges.query(boxes[i], near);
+    for (const std::uint32_t jj : near) {
+      const std::size_t j = jj;
+      if (j < i + 2) continue;
       if (i == 0 && j == n - 1) continue;  // neighbours across the closing edge
       if (segments_meet(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n])) {
         throw InputError(field, "polygon is not simple: edge " + std::to_string(i) + "-" +
@@ -165,6 +184,10 @@ void validate_obstacle(const Obstacle& obstacle, const std::string& path) {
           if (s.points.size() < 2) {
             throw InputError(field, "a wall needs at least 2 points, got " + std::to_string(s.points.size()));
           }
+          if (s.points.size() > kMaxShapePoints) {
+            throw InputError(field, "too many points: at most " + std::to_string(kMaxShapePoints) + ", got " +
+                                        std::to_string(s.points.size()));
+          }
           for (std::size_t i = 0; i < s.points.size(); ++i) {
             require_coordinate(s.points[i], field + "[" + std::to_string(i) + "]");
           }
@@ -178,18 +201,37 @@ void validate_obstacle(const Obstacle& obstacle, const std::string& path) {
   require_finite(obstacle.velocity.y, path + ".velocity");
 }
 
+// A name for a message: at most 40 bytes of it.
+std::string quoted(const std::string& name) {
+  constexpr std::size_t kMax = 40;
+  return "'" + (name.size() > kMax ? name.substr(0, kMax) + "..." : name) + "'";
+}
+
 void validate_robots(const Scenario& s) {
   if (s.robots.empty()) throw InputError("robots", "must list at least one robot, got none");
+  if (s.robots.size() > kMaxRobots) {
+    throw InputError("robots", "too many robots: at most " + std::to_string(kMaxRobots) + ", got " +
+                                   std::to_string(s.robots.size()));
+  }
   const double radius = s.robot.radius;
+  // Grids of the obstacles' boxes and of the bodies at their starts: each check looks at its
+  // neighbours only, in index order, so it reports what a test of every pair reports first.
+  std::vector<Aabb> boxes;
+  boxes.reserve(s.obstacles.size());
+  for (const Obstacle& o : s.obstacles) boxes.push_back(bounding_box(o.shape));
+  const GridIndex obstacles(boxes, std::max(4.0 * radius, 1.0));
+  boxes.clear();
+  for (const RobotSpec& robot : s.robots) boxes.push_back(inflated(Aabb{robot.start, robot.start}, radius));
+  const GridIndex starts(boxes, std::max(4.0 * radius, 1e-6));
+  std::unordered_map<std::string_view, std::size_t> names;
+  std::vector<std::uint32_t> near;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotSpec& robot = s.robots[i];
     const std::string path = "robots[" + std::to_string(i) + "]";
     if (robot.name.empty()) throw InputError(path + ".name", "must not be empty");
-    for (std::size_t j = 0; j < i; ++j) {
-      if (s.robots[j].name == robot.name) {
-        throw InputError(path + ".name", "duplicate name '" + robot.name + "', already used by robots[" +
-                                             std::to_string(j) + "]");
-      }
+    if (const auto [it, fresh] = names.try_emplace(robot.name, i); !fresh) {
+      throw InputError(path + ".name", "duplicate name " + quoted(robot.name) + ", already used by robots[" +
+                                           std::to_string(it->second) + "]");
     }
     require_inside(robot.start, s.bounds, path + ".start");
     if (robot.yaw) require_finite(*robot.yaw, path + ".yaw");
@@ -198,7 +240,8 @@ void validate_robots(const Scenario& s) {
     } else if (!s.goal) {
       throw InputError(path + ".goal", "no goal: give " + path + ".goal or a top-level goal");
     }
-    for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    obstacles.query(inflated(Aabb{robot.start, robot.start}, radius), near);
+    for (const std::uint32_t k : near) {
       const double d = signed_distance(s.obstacles[k].shape, robot.start);
       if (d < radius) {
         const std::string where =
@@ -208,11 +251,13 @@ void validate_robots(const Scenario& s) {
                          "robot body overlaps obstacles[" + std::to_string(k) + "] at t = 0: " + where);
       }
     }
-    for (std::size_t j = 0; j < i; ++j) {
+    starts.query(boxes[i], near);
+    for (const std::uint32_t j : near) {
+      if (j >= i) break;
       const double d = distance(robot.start, s.robots[j].start);
       if (d < 2.0 * radius) {
-        throw InputError(path + ".start", "robot body overlaps robots[" + std::to_string(j) + "] ('" +
-                                              s.robots[j].name + "'): starts " + approx(d) +
+        throw InputError(path + ".start", "robot body overlaps robots[" + std::to_string(j) + "] (" +
+                                              quoted(s.robots[j].name) + "): starts " + approx(d) +
                                               " m apart, bodies need " + approx(2.0 * radius) + " m");
       }
     }
@@ -241,6 +286,10 @@ World make_world(const Scenario& scenario) {
 
 void validate(const Scenario& s) {
   validate_bounds(s.bounds);
+  if (s.obstacles.size() > kMaxObstacles) {
+    throw InputError("obstacles", "too many obstacles: at most " + std::to_string(kMaxObstacles) + ", got " +
+                                      std::to_string(s.obstacles.size()));
+  }
   if (s.goal) require_inside(*s.goal, s.bounds, "goal");
   for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
     validate_obstacle(s.obstacles[k], "obstacles[" + std::to_string(k) + "]");

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 
 #include "forage/io/bench.hpp"
 #include "forage/io/scenario_loader.hpp"
@@ -139,6 +141,7 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   out.header_end = header.end;
   std::size_t pos = header.end;
   int line = 1;
+  std::unordered_map<std::string, int> first_line;
   while (pos < text.size()) {
     ++line;
     Record rec = next_record(text, pos);
@@ -160,7 +163,9 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     double v = 0.0;
     if (!parse_number(f[2], r.seed)) bad("seed: not a non-negative integer: '" + f[2] + "'");
     const auto real = [&](std::size_t k, const char* name, double& to) {
-      if (!parse_number(f[k], to)) bad(std::string(name) + ": not a number: '" + f[k] + "'");
+      if (!parse_number(f[k], to) || !std::isfinite(to)) {
+        bad(std::string(name) + ": not a finite number: '" + f[k].substr(0, 40) + "'");
+      }
     };
     const auto optional_real = [&](std::size_t k, const char* name, std::optional<double>& to) {
       if (f[k].empty()) return;
@@ -176,6 +181,12 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     real(11, "min_clearance", r.min_clearance);
     if (!parse_number(f[12], r.steps)) bad("steps: not a count: '" + f[12] + "'");
     real(13, "cpu_seconds", r.cpu_seconds);
+    // A run's robot once: a repeated row would count twice in every rate and interval.
+    std::string key = r.scenario + '\0' + r.planner + '\0' + f[2] + '\0' + r.robot;
+    if (const auto [it, fresh] = first_line.try_emplace(std::move(key), line); !fresh) {
+      bad("duplicate row: scenario " + r.scenario.substr(0, 60) + ", planner " + r.planner.substr(0, 20) + ", seed " +
+          f[2] + ", robot " + r.robot.substr(0, 60) + " is also at line " + std::to_string(it->second));
+    }
     out.rows.push_back(std::move(r));
     out.ends.push_back(rec.end);
   }

@@ -38,7 +38,9 @@ struct JsonReader {
   double number(const json& object, const std::string& path, const char* key) const {
     const json& v = get(object, path, key);
     if (!v.is_number()) fail(path.empty() ? key : path + "." + key, "expected a number");
-    return v.get<double>();
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path.empty() ? key : path + "." + key, "expected a finite number");
+    return d;
   }
 
   std::uint64_t count(const json& object, const std::string& path, const char* key) const {
@@ -71,7 +73,7 @@ RunSummary parse_summary_json(std::string_view text, const std::string& file) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e400
     throw ScenarioError(file, "", 0, 0, std::string("invalid json: ") + e.what());
   }
   const JsonReader r{file};
@@ -106,9 +108,14 @@ RunSummary parse_summary_json(std::string_view text, const std::string& file) {
     const std::string path = fmt::format("virtual_obstacles[{}]", i);
     const json& o = vos[i];
     VirtualObstacle v;
+    // Within the limits of a scenario's geometry: a disc of radius 1e308 would hang cairo_arc.
     v.center = {r.number(o, path, "x"), r.number(o, path, "y")};
+    if (std::abs(v.center.x) > kMaxCoordinate || std::abs(v.center.y) > kMaxCoordinate) {
+      r.fail(path, fmt::format("too far to draw: |x| and |y| must be <= {}", kMaxCoordinate));
+    }
     v.radius = r.number(o, path, "radius");
     if (!(v.radius > 0.0)) r.fail(path + ".radius", "must be > 0");
+    if (v.radius > kMaxCoordinate) r.fail(path + ".radius", fmt::format("too large to draw: must be <= {}", kMaxCoordinate));
     const std::string robot = r.text(o, path, "robot");
     const auto it = index.find(robot);
     if (it == index.end()) r.fail(path + ".robot", "no robot named '" + robot + "'");
@@ -190,12 +197,25 @@ void parse_trajectory_csv(std::string_view text, const std::string& file, RunRec
 }
 
 RunRecord read_run_directory(const std::filesystem::path& dir) {
+  RunFiles files{.summary_file = (dir / "summary.json").string(),
+                 .scenario_file = (dir / "scenario.yaml").string(),
+                 .csv_file = (dir / "trajectory.csv").string()};
+  const std::string summary = read_text_file(files.summary_file);
+  const std::string scenario = read_text_file(files.scenario_file, kMaxScenarioBytes);
+  const std::string csv = read_text_file(files.csv_file);
+  files.summary_json = summary;
+  files.scenario_yaml = scenario;
+  files.trajectory_csv = csv;
+  return parse_run_files(files);
+}
+
+RunRecord parse_run_files(const RunFiles& files) {
   RunRecord run;
-  const std::string summary_file = (dir / "summary.json").string();
-  run.summary = parse_summary_json(read_text_file(summary_file), summary_file);
+  const std::string& summary_file = files.summary_file;
+  run.summary = parse_summary_json(files.summary_json, summary_file);
   const RunSummary& s = run.summary;
 
-  run.scenario = load_scenario(dir / "scenario.yaml");
+  run.scenario = parse_scenario(files.scenario_yaml, files.scenario_file);
   Scenario& sc = run.scenario;
   if (s.scenario != sc.name) {
     throw ScenarioError(summary_file, "scenario",  0, 0,
@@ -221,8 +241,7 @@ RunRecord read_run_directory(const std::filesystem::path& dir) {
   }
   run.trace.virtual_obstacles = s.virtual_obstacles;
 
-  const std::string csv_file = (dir / "trajectory.csv").string();
-  parse_trajectory_csv(read_text_file(csv_file), csv_file, run);
+  parse_trajectory_csv(files.trajectory_csv, files.csv_file, run);
   return run;
 }
 

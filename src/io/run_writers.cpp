@@ -10,8 +10,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+
+#include "forage/error.hpp"
 #include "forage/io/figures.hpp"
 #include "forage/io/viewer.hpp"
 
@@ -96,9 +102,166 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
-void write_run_directory(const std::filesystem::path& dir, std::string_view scenario_text, const Scenario& scenario,
+namespace {
+
+namespace fs = std::filesystem;
+
+// "NAME.tmp.PID" (or ".NAME.old.PID"): the PID, when its process is gone.
+bool is_stale(const std::string& file, std::string_view marker) {
+  const std::size_t at = file.rfind(marker);
+  if (at == std::string::npos) return false;
+  const std::string digits = file.substr(at + marker.size());
+  if (digits.empty() || digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return false;
+  }
+  const auto pid = static_cast<pid_t>(std::stol(digits));
+  return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+// What forage run writes into a run directory: only a directory holding nothing else (or
+// stale temporaries of these) may be replaced by a new run.
+bool is_run_file(const std::string& file) {
+  static const std::string kFiles[] = {"trajectory.csv", "summary.json", "scenario.yaml", "viewer.html",
+                                       "map.svg",        "map.png",      "heading.svg",   "heading.png",
+                                       "distance.svg",   "distance.png"};
+  for (const std::string& f : kFiles) {
+    if (file == f || file.starts_with(f + ".tmp.")) return true;
+  }
+  return false;
+}
+
+[[noreturn]] void bad_out(const fs::path& dir, const std::string& what) {
+  throw InputError("--out", "--out " + dir.string() + ": " + what);
+}
+
+}  // namespace
+
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    if (is_stale(file, ".tmp.") || is_stale(file, ".old.")) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
+    }
+  }
+}
+
+namespace {
+
+// Creates and removes a probe file in dir: the one sure test that it takes files.
+bool can_write_in(const fs::path& dir) {
+  const fs::path probe = dir / fmt::format(".forage-probe.tmp.{}", static_cast<long>(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) return false;
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
+
+}  // namespace
+
+void require_writable_directory(const fs::path& dir) {
+  if (dir.empty()) bad_out(dir, "must not be empty");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) bad_out(dir, "exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir, ec)) bad_out(dir, "cannot create the directory" + (ec ? ": " + ec.message() : std::string()));
+  if (!can_write_in(dir)) bad_out(dir, "cannot write in the directory: " + std::generic_category().message(errno));
+}
+
+void require_writable_file(const fs::path& path) {
+  if (path.empty()) bad_out(path, "must not be empty");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) bad_out(path, "is a directory, not a file");
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) bad_out(path, "no such directory: " + parent.string());
+  if (!can_write_in(parent)) bad_out(path, "cannot write in " + parent.string() + ": " + std::generic_category().message(errno));
+}
+
+std::string path_component(std::string_view name) {
+  std::string out;
+  for (char c : name.substr(0, 100)) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '_' || (c == '.' && !out.empty());
+    out += safe ? c : '_';
+  }
+  return out.empty() ? "run" : out;
+}
+
+RunDirectory::RunDirectory(fs::path dir) : dir_(std::move(dir)) {
+  if (dir_.empty()) bad_out(dir_, "must not be empty");
+  // "out/run/" names the directory "run": drop the trailing separator, and resolve "." and ".."
+  // so that the temporary goes beside the directory, not inside it.
+  dir_ = fs::absolute(dir_).lexically_normal();
+  if (!dir_.has_filename()) dir_ = dir_.parent_path();
+  if (dir_ == dir_.root_path()) bad_out(dir_, "cannot replace the root directory");
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(dir_, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) bad_out(dir_, "exists and is not a directory");
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string file = it->path().filename().string();
+      if (!is_run_file(file)) {
+        bad_out(dir_, "holds '" + file + "', which no run writes: choose a new or empty directory, or a run's");
+      }
+    }
+    if (ec) bad_out(dir_, "cannot read the directory: " + ec.message());
+    if (::access(dir_.c_str(), W_OK) != 0) bad_out(dir_, "cannot be replaced: " + std::generic_category().message(errno));
+  }
+  const fs::path parent = dir_.parent_path();
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) made_.insert(made_.begin(), p);
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent)) {
+    made_.clear();
+    bad_out(dir_, "cannot create its parent directory" + (ec ? ": " + ec.message() : std::string()));
+  }
+  remove_stale_temporaries(parent);
+  staging_ = parent / fmt::format(".{}.tmp.{}", dir_.filename().string(), static_cast<long>(::getpid()));
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec) || ec) {
+    for (auto p = made_.rbegin(); p != made_.rend(); ++p) fs::remove(*p, ec);
+    made_.clear();
+    staging_.clear();
+    bad_out(dir_, "cannot write in " + parent.string() + (ec ? ": " + ec.message() : std::string()));
+  }
+}
+
+RunDirectory::~RunDirectory() {
+  if (committed_) return;
+  std::error_code ignored;
+  if (!staging_.empty()) fs::remove_all(staging_, ignored);
+  for (auto p = made_.rbegin(); p != made_.rend(); ++p) fs::remove(*p, ignored);  // only if empty
+}
+
+void RunDirectory::commit() {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(dir_, ec))) {
+    // Swap the two directories in one step where the file system can (Linux renameat2); else
+    // move the old one aside first, so that a kill in between leaves no mix, only no directory.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(staging_, ec);  // now the earlier run
+      return;
+    }
+    const fs::path old = dir_.parent_path() / fmt::format(".{}.old.{}", dir_.filename().string(), static_cast<long>(::getpid()));
+    fs::rename(dir_, old, ec);
+    if (ec) throw std::runtime_error("cannot move " + dir_.string() + " aside: " + ec.message());
+    fs::rename(staging_, dir_, ec);
+    if (ec) throw std::runtime_error("cannot rename " + staging_.string() + " to " + dir_.string() + ": " + ec.message());
+    committed_ = true;
+    fs::remove_all(old, ec);
+    return;
+  }
+  fs::rename(staging_, dir_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + staging_.string() + " to " + dir_.string() + ": " + ec.message());
+  committed_ = true;
+}
+
+void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
                          const Trace& trace, const RunSummary& summary) {
-  std::filesystem::create_directories(dir);
+  const fs::path& dir = run.staging();
   auto write = [&](const char* name, auto&& writer) {
     std::ostringstream s;
     writer(s);
@@ -108,8 +271,15 @@ void write_run_directory(const std::filesystem::path& dir, std::string_view scen
   write_figures(dir, kAllFigures, scenario, trace);
   write("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); });
   write_file_atomic(dir / "scenario.yaml", scenario_text);
-  // Last: a summary.json present means the run directory is complete.
+  // Last, though the directory appears whole: a summary.json present still means complete.
   write("summary.json", [&](std::ostream& s) { write_summary_json(s, summary); });
+  run.commit();
+}
+
+void write_run_directory(const fs::path& dir, std::string_view scenario_text, const Scenario& scenario,
+                         const Trace& trace, const RunSummary& summary) {
+  RunDirectory run(dir);
+  write_run_directory(run, scenario_text, scenario, trace, summary);
 }
 
 }  // namespace forage::io

@@ -12,6 +12,7 @@
 #include <span>
 #include <sstream>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -27,12 +28,12 @@ std::string format_line(const std::string& file, const std::string& field, int l
     if (column > 0) out += ":" + std::to_string(column);
   }
   out += ": ";
-  if (!field.empty()) out += field + ": ";
+  // A key path is cut, so that a 1 MB key does not make a 1 MB message.
+  constexpr std::size_t kMaxField = 120;
+  if (!field.empty()) out += (field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field) + ": ";
   out += message;
-  // One line whatever a key, a name or yaml-cpp put in it.
-  std::replace_if(
-      out.begin(), out.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  return out;
+  // One printable line whatever a key, a name or yaml-cpp put in it.
+  return printable_line(out);
 }
 
 // A value being read: its node, its key path ("robots[1].start") and where it is in the file.
@@ -118,6 +119,9 @@ std::string unknown_key_message(std::string_view key, std::span<const std::strin
   std::string_view best;
   std::size_t best_distance = 3;
   for (std::string_view k : known) {
+    // The distance is at least the difference in length: a long key needs no table.
+    const std::size_t longer = std::max(key.size(), k.size());
+    if (longer - std::min(key.size(), k.size()) >= best_distance) continue;
     const std::size_t d = edit_distance(key, k);
     if (d < best_distance && d < key.size()) {
       best = k;
@@ -172,16 +176,14 @@ class Reader {
                   ", got " + describe(f.node));
     }
     std::vector<Map::Entry> entries;
+    std::unordered_map<std::string, int> first_line;  // a hash, not a scan of the keys before
     for (auto it = f.node.begin(); it != f.node.end(); ++it) {
       const YAML::Node key = it->first;
       if (!key.IsScalar()) fail(f.path, key.Mark(), "keys must be plain names, got " + describe(key));
       const std::string name = key.Scalar();
       const std::string path = child_path(f.path, name);
-      for (const Map::Entry& e : entries) {
-        if (e.key == name) {
-          fail(path, key.Mark(),
-               "duplicate key (first given at line " + std::to_string(e.key_node.Mark().line + 1) + ")");
-        }
+      if (const auto [seen, fresh] = first_line.try_emplace(name, key.Mark().line + 1); !fresh) {
+        fail(path, key.Mark(), "duplicate key (first given at line " + std::to_string(seen->second) + ")");
       }
       entries.push_back({name, key, Field{it->second, path, value_mark(key, it->second)}});
     }

@@ -31,8 +31,21 @@ struct RunRecord {
   RunRecord& operator=(const RunRecord&) = delete;
 };
 
-/// Reads dir/summary.json, dir/scenario.yaml and dir/trajectory.csv.
+/// Reads dir/summary.json, dir/scenario.yaml and dir/trajectory.csv, through parse_run_files.
 RunRecord read_run_directory(const std::filesystem::path& dir);
+
+/// The three files of a run directory as text, and their names for messages.
+struct RunFiles {
+  std::string_view summary_json;
+  std::string_view scenario_yaml;
+  std::string_view trajectory_csv;
+  std::string summary_file = "summary.json";
+  std::string scenario_file = "scenario.yaml";
+  std::string csv_file = "trajectory.csv";
+};
+
+/// What read_run_directory makes of the files' text: each parsed and checked against the others.
+RunRecord parse_run_files(const RunFiles& files);
 
 /// summary.json's text (write_summary_json); file is used only in messages.
 RunSummary parse_summary_json(std::string_view text, const std::string& file);

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "forage/metrics/metrics.hpp"
 #include "forage/sim/trace.hpp"
@@ -23,10 +24,59 @@ void write_summary_json(std::ostream& out, const RunSummary& summary);
 /// Throws std::runtime_error naming the path when it cannot.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+/// A run directory while it is written. The files go to a fresh `.NAME.tmp.PID` beside the
+/// final place; commit() renames it into place (swapping it with an earlier run's directory,
+/// which is then removed), so a reader finds either a complete run directory or none, never a
+/// mix of two runs. A RunDirectory never committed removes its temporary, and the directories it
+/// made for it, on destruction. Temporaries left by killed runs (their PID gone) are removed
+/// when the next RunDirectory beside them is made.
+class RunDirectory {
+ public:
+  /// Checks, before any run, that dir can be made or replaced, and makes the temporary. Throws
+  /// InputError (field "--out") when dir is "", exists and is not a directory, holds files that
+  /// are not a run's (it is never replaced then), or cannot be written.
+  explicit RunDirectory(std::filesystem::path dir);
+  ~RunDirectory();
+  RunDirectory(const RunDirectory&) = delete;
+  RunDirectory& operator=(const RunDirectory&) = delete;
+
+  const std::filesystem::path& dir() const { return dir_; }
+  /// Where the files go until commit().
+  const std::filesystem::path& staging() const { return staging_; }
+  /// Renames the temporary into place. Throws std::runtime_error when it cannot.
+  void commit();
+
+ private:
+  std::filesystem::path dir_;
+  std::filesystem::path staging_;
+  std::vector<std::filesystem::path> made_;  // parents made for it, deepest last
+  bool committed_ = false;
+};
+
+/// Writes the files of a run (as below) into run.staging(), then commits it.
+void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
+                         const Trace& trace, const RunSummary& summary);
+
+/// Makes dir if needed and checks that a file can be written in it; throws InputError (field
+/// "--out") naming it when not. For outputs that are resumed or merged in place (bench).
+void require_writable_directory(const std::filesystem::path& dir);
+
+/// Checks that the file path can be written whole (its directory exists and takes a temporary),
+/// without touching path; throws InputError (field "--out") naming it when not.
+void require_writable_file(const std::filesystem::path& path);
+
+/// Removes the `NAME.tmp.PID` files in dir whose process has ended (left by a killed writer).
+void remove_stale_temporaries(const std::filesystem::path& dir);
+
+/// A scenario name made safe as one path component: every byte but A-Z, a-z, 0-9, '-', '_'
+/// and '.' becomes '_', a leading '.' too (no "..", no hidden file), at most 100 bytes; "run"
+/// when nothing is left.
+std::string path_component(std::string_view name);
+
 /// Everything a run leaves in dir: trajectory.csv; the figures map, heading and distance, each
 /// as .svg and .png (figures.hpp); viewer.html (viewer.hpp); scenario.yaml (scenario_text, the
 /// file as given); and last summary.json, so that its presence means the directory is complete.
-/// Creates dir if needed.
+/// Creates dir if needed; written whole, through a RunDirectory.
 void write_run_directory(const std::filesystem::path& dir, std::string_view scenario_text, const Scenario& scenario,
                          const Trace& trace, const RunSummary& summary);
 

@@ -4,6 +4,7 @@
 // out-of-range values throw InputError naming "planner.<key>".
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -58,11 +59,12 @@ P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table) 
     if (!std::isfinite(value)) throw InputError(field, "must be a finite number");
     const bool low = spec->lo_open ? !(value > spec->lo) : value < spec->lo;
     if (low || value > spec->hi) {
+      // Shortest text that reads back as v ("1e+300", "1e-07"), not std::to_string's 309 digits
+      // or its "0.000000".
       auto num = [](double v) {
-        std::string s = std::to_string(v);
-        s.erase(s.find_last_not_of('0') + 1);
-        if (!s.empty() && s.back() == '.') s.pop_back();
-        return s;
+        char buf[32];
+        const auto result = std::to_chars(buf, buf + sizeof buf, v);
+        return std::string(buf, result.ptr);
       };
       throw InputError(field, "must be " + std::string(spec->lo_open ? "> " : ">= ") + num(spec->lo) +
                                   (std::isinf(spec->hi) ? "" : " and <= " + num(spec->hi)) + ", got " +

@@ -3,6 +3,7 @@
 // and code may build one directly. validate() checks every semantic rule and throws InputError
 // naming the key path of the first bad value.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -68,6 +69,12 @@ struct Scenario {
 /// Largest coordinate magnitude accepted [m]; beyond it double precision at our tolerances
 /// (1e-9 m) is no longer assured.
 inline constexpr double kMaxCoordinate = 1.0e6;
+/// Most robots, obstacles, and points of one wall or polygon a scenario may hold: far above
+/// any scenario we run (the benchmarks use 10^4 robots, 10^5 obstacles), low enough that
+/// loading and validating stay in seconds and memory in hundreds of MB.
+inline constexpr std::size_t kMaxRobots = 100'000;
+inline constexpr std::size_t kMaxObstacles = 200'000;
+inline constexpr std::size_t kMaxShapePoints = 10'000;
 /// Most ticks a run may last (sim.max_time / sim.dt): bounds a run's work and its trace.
 inline constexpr double kMaxTicks = 1.0e6;
 /// Longest drive of one step, robot.max_wheel_speed · sim.dt, in robot radii: bounds the points
