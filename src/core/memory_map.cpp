@@ -96,12 +96,37 @@ void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std
 }
 
 bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
+  // Only the part within the box of flagged cells can meet one: clip [a, b] to it (Liang and
+  // Barsky), so that a far goal costs the known ground, not the way to it (issue 11.3).
+  if (empty()) return true;
+  const double lo[2] = {bounds_.min.x + (min_x_ - 1) * resolution_, bounds_.min.y + (min_y_ - 1) * resolution_};
+  const double hi[2] = {bounds_.min.x + (max_x_ + 2) * resolution_, bounds_.min.y + (max_y_ + 2) * resolution_};
+  const double from[2] = {a.x, a.y};
+  const double delta[2] = {b.x - a.x, b.y - a.y};
+  double t0 = 0.0, t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (delta[axis] == 0.0) {
+      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return true;
+      continue;
+    }
+    double ta = (lo[axis] - from[axis]) / delta[axis];
+    double tb = (hi[axis] - from[axis]) / delta[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return true;
+  }
   const double length = distance(a, b);
-  const int n = std::max(1, static_cast<int>(std::ceil(length / (0.5 * resolution_))));
+  const double samples = std::max(1.0, std::ceil(length / (0.5 * resolution_)));
+  if (samples > 1e9) return true;  // beyond any arena: validate() bounds coordinates
+  const int n = static_cast<int>(samples);
+  // The same samples as along the whole segment, those within the box only.
+  const int k0 = std::max(0, static_cast<int>(std::floor(t0 * n)));
+  const int k1 = std::min(n, static_cast<int>(std::ceil(t1 * n)));
   // Consecutive samples mostly share a tile: look each tile up once.
   std::int64_t cached_key = -1;
   const Tile* cached = nullptr;
-  for (int k = 0; k <= n; ++k) {
+  for (int k = k0; k <= k1; ++k) {
     const auto [ix, iy] = cell_of(a + (b - a) * (static_cast<double>(k) / n));
     const std::int64_t key = tile_key(ix / kTile, iy / kTile);
     if (key != cached_key) {
@@ -203,6 +228,18 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   y0_ = std::max(0, lo_y - kBorder);
   w_ = std::min(map.width() - 1, hi_x + kBorder) - x0_ + 1;
   h_ = std::min(map.height() - 1, hi_y + kBorder) - y0_ + 1;
+  // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
+  // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
+  // hold their straight distance to the goal, the least any way beyond could cost.
+  const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
+  auto cut = [](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
+    if (size <= kMaxSide) return;
+    lo = std::clamp(robot_cell - kMaxSide / 2, lo, lo + size - kMaxSide);
+    size = kMaxSide;
+  };
+  cut(rx, x0_, w_);
+  cut(ry, y0_, h_);
+  cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
   const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
   value_.assign(n, kInfinity);
 
@@ -244,9 +281,26 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   // its cell may still touch an obstacle's margin).
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const auto goal_index = static_cast<std::uint32_t>((gy - y0_) * w_ + (gx - x0_));
-  value_[goal_index] = 0.0;
-  open.push({0.0, goal_index});
+  if (gx >= x0_ && gy >= y0_ && gx < x0_ + w_ && gy < y0_ + h_) {
+    const auto goal_index = static_cast<std::uint32_t>((gy - y0_) * w_ + (gx - x0_));
+    value_[goal_index] = 0.0;
+    open.push({0.0, goal_index});
+  } else {
+    auto source = [&](std::int32_t x, std::int32_t y) {
+      const auto k = static_cast<std::uint32_t>(y * w_ + x);
+      if (!std::isfinite(cost[k])) return;
+      value_[k] = distance(map.center(x0_ + x, y0_ + y), goal);
+      open.push({value_[k], k});
+    };
+    for (std::int32_t y = 0; y < h_; ++y) {
+      if (cut_[0]) source(0, y);
+      if (cut_[2]) source(w_ - 1, y);
+    }
+    for (std::int32_t x = 0; x < w_; ++x) {
+      if (cut_[1]) source(x, 0);
+      if (cut_[3]) source(x, h_ - 1);
+    }
+  }
   const double res = map.resolution();
   constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -276,6 +330,14 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
       }
     }
   }
+}
+
+bool GoalField::near_cut(Vec2 p) const {
+  if (map_ == nullptr) return false;
+  const auto [ix, iy] = map_->cell_of(p);
+  constexpr std::int32_t kNear = kMaxSide / 4;
+  return (cut_[0] && ix - x0_ < kNear) || (cut_[1] && iy - y0_ < kNear) || (cut_[2] && x0_ + w_ - 1 - ix < kNear) ||
+         (cut_[3] && y0_ + h_ - 1 - iy < kNear);
 }
 
 bool GoalField::covers(Vec2 p) const {

@@ -234,6 +234,14 @@ void validate_robots(const Scenario& s) {
                                            std::to_string(it->second) + "]");
     }
     require_inside(robot.start, s.bounds, path + ".start");
+    // The edges are walls: a body across one would start in collision with it.
+    const Aabb& b = s.bounds;
+    const double edge = std::min({robot.start.x - b.min.x, b.max.x - robot.start.x, robot.start.y - b.min.y,
+                                  b.max.y - robot.start.y});
+    if (edge < radius) {
+      throw InputError(path + ".start", "robot body overlaps the arena's edge at t = 0: the start is " + approx(edge) +
+                                            " m from it, robot radius " + num(radius) + " m");
+    }
     if (robot.yaw) require_finite(*robot.yaw, path + ".yaw");
     if (robot.goal) {
       require_inside(*robot.goal, s.bounds, path + ".goal");

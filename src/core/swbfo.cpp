@@ -315,7 +315,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   // A new field when the map has changed (at most once a second), or when the robot has left it.
   bool trap = false;
-  if (!field_valid_ || !field_.covers(p) || vos_changed_ ||
+  if (!field_valid_ || !field_.covers(p) || field_.near_cut(p) || vos_changed_ ||
       (map_changed_ && obs.t - field_time_ >= 1.0 && way_touched()) ||
       (seen_changed_ && obs.t - field_time_ >= 5.0)) {
     const double before = field_valid_ ? field_near(p) : GoalField::kInfinity;

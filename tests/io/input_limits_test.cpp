@@ -132,5 +132,15 @@ TEST(InputLimits, PolygonCheckFindsTheFirstCrossingAmongMany) {
   EXPECT_NE(e.find("polygon is not simple: edge 2-3 meets edge 4000-4001"), std::string::npos) << e;
 }
 
+// Issue 11.3: a start on the edge put the body across the arena's wall; swbfo then never moved.
+TEST(InputLimits, AStartOnTheArenasEdgeIsAnError) {
+  EXPECT_EQ(error_of(scenario_with("", "  - {name: r1, start: [0, -50]}\n")),
+            "f.yaml:5:23: robots[0].start: robot body overlaps the arena's edge at t = 0: the start is 0 m from it, "
+            "robot radius 0.5 m");
+  EXPECT_NE(error_of(scenario_with("", "  - {name: r1, start: [-50, -50]}\n")).find("overlaps the arena's edge"),
+            std::string::npos);
+  EXPECT_EQ(error_of(scenario_with("", "  - {name: r1, start: [0, -49.5]}\n")), "accepted");
+}
+
 }  // namespace
 }  // namespace forage::io

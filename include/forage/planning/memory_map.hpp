@@ -24,6 +24,7 @@
 // it has seen, not with the arena.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -136,6 +137,12 @@ class GoalField {
   double at(Vec2 p) const;
   /// True when p lies in the box the field covers.
   bool covers(Vec2 p) const;
+  /// True when the box was cut to kMaxSide cells and p is within a quarter of it of a side cut
+  /// off: time for a field round where the robot now is.
+  bool near_cut(Vec2 p) const;
+
+  /// Most cells a side of the field's box: 768, beyond every arena of scenarios/ at 0.5 m.
+  static constexpr std::int32_t kMaxSide = 768;
   /// The way down the field from p to the goal: cell centres, each the lowest neighbour of the
   /// one before, at most max_cells of them; empty when p's cell has no finite value.
   std::vector<Vec2> descent(Vec2 p, std::size_t max_cells) const;
@@ -146,6 +153,7 @@ class GoalField {
 
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  std::array<bool, 4> cut_{};  // sides cut off: low x, low y, high x, high y
   std::vector<double> value_;
 };
 
