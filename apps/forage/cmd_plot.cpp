@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "forage/io/figures.hpp"
 #include "forage/io/run_reader.hpp"
+#include "forage/io/run_writers.hpp"
 
 namespace forage::cli {
 
@@ -23,6 +24,7 @@ int plot(const PlotOptions& opt) {
   const io::RunRecord run = io::read_run_directory(opt.dir);
   std::vector<io::Figure> figures(io::kAllFigures.begin(), io::kAllFigures.end());
   if (!opt.only.empty()) figures = {*io::figure_from_string(opt.only)};
+  io::remove_stale_temporaries(opt.dir);  // a killed plot's half-written figures
   io::write_figures(opt.dir, figures, run.scenario, run.trace, {.width = opt.width});
   std::string written;
   for (io::Figure f : figures) written += fmt::format(" {0}.svg {0}.png", io::to_string(f));

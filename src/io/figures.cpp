@@ -415,14 +415,22 @@ std::string fit_text(cairo_t* cr, const std::string& text, double size, bool bol
     chars.push_back(text.substr(i, n));
     i += n;
   }
-  for (std::size_t keep = chars.size() - 1; keep > 1; --keep) {
+  auto cut = [&](std::size_t keep) {
     std::string s;
     for (std::size_t i = 0; i < (keep + 1) / 2; ++i) s += chars[i];
     s += "\u2026";
     for (std::size_t i = chars.size() - keep / 2; i < chars.size(); ++i) s += chars[i];
-    if (text_width(cr, s, size, bold) <= max_width) return s;
+    return s;
+  };
+  // The most characters kept that fit, by bisection (the width grows with what is kept): a
+  // 100 KB name costs a few dozen measurements, not one per character.
+  std::size_t lo = 1, hi = chars.size() - 1;  // cut(lo) is the fallback; cut(hi + 1) is the text
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo + 1) / 2;
+    if (text_width(cr, cut(mid), size, bold) <= max_width) lo = mid;
+    else hi = mid - 1;
   }
-  return chars.front() + "\u2026";
+  return lo > 1 ? cut(lo) : chars.front() + "\u2026";
 }
 
 /// The robots (in their colours, with their outcome) then the other keys, in the right margin.

@@ -137,15 +137,27 @@ bool is_run_file(const std::string& file) {
 
 }  // namespace
 
-void remove_stale_temporaries(const fs::path& dir) {
+namespace {
+
+// Removes the entries of dir that keep(name) accepts and whose writer is gone. Only names
+// forage makes are ever removed: a user's "notes.tmp.12" beside a run is left alone.
+template <class Keep>
+void remove_stale(const fs::path& dir, const Keep& keep) {
   std::error_code ec;
+  std::vector<fs::path> stale;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string file = it->path().filename().string();
-    if (is_stale(file, ".tmp.") || is_stale(file, ".old.")) {
-      std::error_code ignored;
-      fs::remove_all(it->path(), ignored);
-    }
+    if (keep(file)) stale.push_back(it->path());
   }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+}  // namespace
+
+void remove_stale_temporaries(const fs::path& dir) {
+  remove_stale(dir, [](const std::string& file) {
+    return is_run_file(file) && file.find(".tmp.") != std::string::npos && is_stale(file, ".tmp.");
+  });
 }
 
 namespace {
@@ -217,7 +229,11 @@ RunDirectory::RunDirectory(fs::path dir) : dir_(std::move(dir)) {
     made_.clear();
     bad_out(dir_, "cannot create its parent directory" + (ec ? ": " + ec.message() : std::string()));
   }
-  remove_stale_temporaries(parent);
+  const std::string name = dir_.filename().string();
+  remove_stale(parent, [&](const std::string& file) {
+    return (file.starts_with("." + name + ".tmp.") && is_stale(file, ".tmp.")) ||
+           (file.starts_with("." + name + ".old.") && is_stale(file, ".old."));
+  });
   staging_ = parent / fmt::format(".{}.tmp.{}", dir_.filename().string(), static_cast<long>(::getpid()));
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec) {

@@ -34,10 +34,17 @@ TEST(OutDir, ARerunReplacesTheEarlierRunWhole) {
   // What a killed writer leaves: a temporary beside the run and one inside it, of a dead PID.
   fs::create_directories(dir / ".r.tmp.999999999");
   std::ofstream(out / "viewer.html.tmp.999999999") << "<html";
+  std::ofstream(dir / "notes.tmp.999999999") << "mine";  // not forage's: left alone
   const auto r = test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --planner bug2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(test::slurp(dir / "notes.tmp.999999999"), "mine");
+  fs::remove(dir / "notes.tmp.999999999");
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out / "summary.json"))["planner"], "bug2");
   EXPECT_NE(test::slurp(out / "trajectory.csv").find("follow"), std::string::npos);  // bug2's modes, not apf's
+  expect_no_temporaries(dir);
+  // forage plot into the run directory cleans a killed plot's temporaries too.
+  std::ofstream(out / "map.svg.tmp.999999999") << "<svg";
+  ASSERT_EQ(test::run_command(kForage + " plot " + out.string() + " --only map").status, 0);
   expect_no_temporaries(dir);
   fs::remove_all(dir);
 }

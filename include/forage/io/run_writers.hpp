@@ -65,7 +65,8 @@ void require_writable_directory(const std::filesystem::path& dir);
 /// without touching path; throws InputError (field "--out") naming it when not.
 void require_writable_file(const std::filesystem::path& path);
 
-/// Removes the `NAME.tmp.PID` files in dir whose process has ended (left by a killed writer).
+/// Removes from a run directory the temporaries of its files (`map.svg.tmp.PID`, ...) whose
+/// process has ended (left by a killed writer); nothing else.
 void remove_stale_temporaries(const std::filesystem::path& dir);
 
 /// A scenario name made safe as one path component: every byte but A-Z, a-z, 0-9, '-', '_'
