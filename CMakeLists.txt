@@ -10,6 +10,7 @@ endif()
 option(FORAGE_BUILD_TESTS "Build forage's tests" ${FORAGE_TOP_LEVEL})
 option(FORAGE_BUILD_APPS "Build the forage command-line tool" ${FORAGE_TOP_LEVEL})
 option(FORAGE_BUILD_BENCH "Build forage's Google Benchmark microbenchmarks" ${FORAGE_TOP_LEVEL})
+option(FORAGE_BUILD_FUZZ "Build forage's libFuzzer targets (clang; scripts/fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -58,6 +59,10 @@ endif()
 
 if(FORAGE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(FORAGE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(FORAGE_BUILD_TESTS)

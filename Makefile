@@ -2,13 +2,15 @@
 #   make run    set-up, Release build, the thesis and beyond scenarios with the default planner into out/
 #   make test   set-up, build, ctest
 #   make bench  set-up, build, Google Benchmark microbenchmarks
+#   make sanitize  set-up, an ASan + UBSan build in build-asan/, ctest there
+#   make fuzz   clang-16 libFuzzer targets in build-fuzz/, FUZZ_SECONDS (60) each (scripts/fuzz)
 
 BUILD ?= build
 JOBS ?= 2
 FORAGE := $(BUILD)/forage
 SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml)) $(sort $(wildcard scenarios/beyond/*.yaml))
 
-.PHONY: all setup build run test bench clean
+.PHONY: all setup build run test bench sanitize fuzz clean
 
 all: build
 
@@ -34,5 +36,22 @@ bench: build
 	@$(BUILD)/bench/forage_bench --benchmark_out=$(BUILD)/bench-results.json --benchmark_out_format=json \
 	  $(BENCH_ARGS)
 
+# Every test under AddressSanitizer and UndefinedBehaviorSanitizer, with assertions on. A
+# sanitizer report fails its test: UBSan does not recover, ASan and LSan stop the process.
+# .ci/lsan.supp says why fontconfig's cache is suppressed. The browser test is left out: it
+# measures a page, not our code, and would only run the instrumented forage slowly.
+SANITIZE_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+sanitize: setup
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DFORAGE_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-asan -j $(JOBS) -- --no-print-directory
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
+	  ctest --test-dir build-asan --output-on-failure -j $(JOBS) -E '^browser\.'
+
+FUZZ_SECONDS ?= 60
+fuzz:
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/fuzz
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan build-fuzz out
