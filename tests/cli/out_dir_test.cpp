@@ -77,14 +77,23 @@ TEST(OutDir, ADirectoryWithOtherFilesIsNeverReplaced) {
 }
 
 TEST(OutDir, AnUnwritableOutIsAnErrorBeforeTheRun) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes anywhere";
+  // Root writes anywhere: as root, run forage as nobody (util-linux's setpriv).
+  std::string as_user;
+  if (::geteuid() == 0) {
+    if (test::run_command("command -v setpriv").status != 0) GTEST_SKIP() << "root, and no setpriv";
+    as_user = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    if (test::run_command(as_user + kForage + " validate " + thesis_file("s1-one-static")).status != 0) {
+      GTEST_SKIP() << "root, and nobody cannot run this build's forage";
+    }
+  }
   const auto dir = test::temp_dir("readonly");
   fs::create_directories(dir / "r");
-  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-  const auto r = test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --out " + (dir / "r").string());
+  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::others_read | fs::perms::others_exec);
+  const auto r = test::run_command(as_user + kForage + " run " + thesis_file("s1-one-static") + " --out " + (dir / "r").string());
   fs::permissions(dir, fs::perms::owner_all);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find(": cannot be replaced: Permission denied"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
 
