@@ -14,9 +14,13 @@ MemoryMap::MemoryMap(const Aabb& bounds, double resolution)
       ny_(std::max<std::int32_t>(1, static_cast<std::int32_t>(std::ceil((bounds.max.y - bounds.min.y) / resolution)))) {}
 
 std::pair<std::int32_t, std::int32_t> MemoryMap::cell_of(Vec2 p) const {
-  const auto ix = static_cast<std::int32_t>(std::floor((p.x - bounds_.min.x) / resolution_));
-  const auto iy = static_cast<std::int32_t>(std::floor((p.y - bounds_.min.y) / resolution_));
-  return {std::clamp(ix, 0, nx_ - 1), std::clamp(iy, 0, ny_ - 1)};
+  // Clamped in doubles, before the cast: a point far outside (p - range for a huge range)
+  // would overflow an int (issue 11.2).
+  auto index = [](double x, double lo, double res, std::int32_t n) {
+    const double i = std::floor((x - lo) / res);
+    return static_cast<std::int32_t>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
+  };
+  return {index(p.x, bounds_.min.x, resolution_, nx_), index(p.y, bounds_.min.y, resolution_, ny_)};
 }
 
 Vec2 MemoryMap::center(std::int32_t ix, std::int32_t iy) const {
@@ -92,12 +96,37 @@ void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std
 }
 
 bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
+  // Only the part within the box of flagged cells can meet one: clip [a, b] to it (Liang and
+  // Barsky), so that a far goal costs the known ground, not the way to it (issue 11.3).
+  if (empty()) return true;
+  const double lo[2] = {bounds_.min.x + (min_x_ - 1) * resolution_, bounds_.min.y + (min_y_ - 1) * resolution_};
+  const double hi[2] = {bounds_.min.x + (max_x_ + 2) * resolution_, bounds_.min.y + (max_y_ + 2) * resolution_};
+  const double from[2] = {a.x, a.y};
+  const double delta[2] = {b.x - a.x, b.y - a.y};
+  double t0 = 0.0, t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (delta[axis] == 0.0) {
+      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return true;
+      continue;
+    }
+    double ta = (lo[axis] - from[axis]) / delta[axis];
+    double tb = (hi[axis] - from[axis]) / delta[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return true;
+  }
   const double length = distance(a, b);
-  const int n = std::max(1, static_cast<int>(std::ceil(length / (0.5 * resolution_))));
+  const double samples = std::max(1.0, std::ceil(length / (0.5 * resolution_)));
+  if (samples > 1e9) return true;  // beyond any arena: validate() bounds coordinates
+  const int n = static_cast<int>(samples);
+  // The same samples as along the whole segment, those within the box only.
+  const int k0 = std::max(0, static_cast<int>(std::floor(t0 * n)));
+  const int k1 = std::min(n, static_cast<int>(std::ceil(t1 * n)));
   // Consecutive samples mostly share a tile: look each tile up once.
   std::int64_t cached_key = -1;
   const Tile* cached = nullptr;
-  for (int k = 0; k <= n; ++k) {
+  for (int k = k0; k <= k1; ++k) {
     const auto [ix, iy] = cell_of(a + (b - a) * (static_cast<double>(k) / n));
     const std::int64_t key = tile_key(ix / kTile, iy / kTile);
     if (key != cached_key) {
@@ -113,6 +142,7 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
 }
 
 void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
+  range = view_range(range);
   const auto [x0, y0] = cell_of(p - Vec2{range, range});
   const auto [x1, y1] = cell_of(p + Vec2{range, range});
   const double range2 = range * range;
@@ -126,7 +156,7 @@ void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
 
 void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>* fresh) {
   const Vec2 p = obs.pose.position;
-  const double range = obs.sensor_range;
+  const double range = view_range(obs.sensor_range);
   const double h = resolution_;
   const double solid = obs.robot_radius - h * 0.5 * std::numbers::sqrt2;
   const double tight = obs.robot_radius + 0.5 * h;
@@ -170,7 +200,9 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   const auto [rx, ry] = map.cell_of(robot);
   std::int32_t lo_x = std::min(gx, rx), lo_y = std::min(gy, ry), hi_x = std::max(gx, rx), hi_y = std::max(gy, ry);
   if (std::isfinite(window)) {
-    const auto grow = static_cast<std::int32_t>(std::ceil(window / map.resolution()));
+    // Never more than the map's width: the window is cut to the arena anyway.
+    const auto grow = static_cast<std::int32_t>(
+        std::min(std::ceil(window / map.resolution()), static_cast<double>(std::max(map.width(), map.height()))));
     lo_x -= grow;
     lo_y -= grow;
     hi_x += grow;
@@ -196,6 +228,18 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   y0_ = std::max(0, lo_y - kBorder);
   w_ = std::min(map.width() - 1, hi_x + kBorder) - x0_ + 1;
   h_ = std::min(map.height() - 1, hi_y + kBorder) - y0_ + 1;
+  // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
+  // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
+  // hold their straight distance to the goal, the least any way beyond could cost.
+  const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
+  auto cut = [](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
+    if (size <= kMaxSide) return;
+    lo = std::clamp(robot_cell - kMaxSide / 2, lo, lo + size - kMaxSide);
+    size = kMaxSide;
+  };
+  cut(rx, x0_, w_);
+  cut(ry, y0_, h_);
+  cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
   const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
   value_.assign(n, kInfinity);
 
@@ -237,9 +281,26 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   // its cell may still touch an obstacle's margin).
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const auto goal_index = static_cast<std::uint32_t>((gy - y0_) * w_ + (gx - x0_));
-  value_[goal_index] = 0.0;
-  open.push({0.0, goal_index});
+  if (gx >= x0_ && gy >= y0_ && gx < x0_ + w_ && gy < y0_ + h_) {
+    const auto goal_index = static_cast<std::uint32_t>((gy - y0_) * w_ + (gx - x0_));
+    value_[goal_index] = 0.0;
+    open.push({0.0, goal_index});
+  } else {
+    auto source = [&](std::int32_t x, std::int32_t y) {
+      const auto k = static_cast<std::uint32_t>(y * w_ + x);
+      if (!std::isfinite(cost[k])) return;
+      value_[k] = distance(map.center(x0_ + x, y0_ + y), goal);
+      open.push({value_[k], k});
+    };
+    for (std::int32_t y = 0; y < h_; ++y) {
+      if (cut_[0]) source(0, y);
+      if (cut_[2]) source(w_ - 1, y);
+    }
+    for (std::int32_t x = 0; x < w_; ++x) {
+      if (cut_[1]) source(x, 0);
+      if (cut_[3]) source(x, h_ - 1);
+    }
+  }
   const double res = map.resolution();
   constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -269,6 +330,14 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
       }
     }
   }
+}
+
+bool GoalField::near_cut(Vec2 p) const {
+  if (map_ == nullptr) return false;
+  const auto [ix, iy] = map_->cell_of(p);
+  constexpr std::int32_t kNear = kMaxSide / 4;
+  return (cut_[0] && ix - x0_ < kNear) || (cut_[1] && iy - y0_ < kNear) || (cut_[2] && x0_ + w_ - 1 - ix < kNear) ||
+         (cut_[3] && y0_ + h_ - 1 - iy < kNear);
 }
 
 bool GoalField::covers(Vec2 p) const {

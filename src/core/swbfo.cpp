@@ -328,7 +328,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
   // reference robot), or when the robot has left it.
   bool trap = false;
   const double body_time = context_.scale.body_time();
-  if (!field_valid_ || !field_.covers(p) || vos_changed_ ||
+  if (!field_valid_ || !field_.covers(p) || field_.near_cut(p) || vos_changed_ ||
       (map_changed_ && obs.t - field_time_ >= 2.0 * body_time && way_touched()) ||
       (seen_changed_ && obs.t - field_time_ >= 10.0 * body_time)) {
     const double before = field_valid_ ? field_near(p) : GoalField::kInfinity;

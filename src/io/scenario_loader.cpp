@@ -1,6 +1,7 @@
 #include "forage/io/scenario_loader.hpp"
 #include "forage/io/grid_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <span>
 #include <sstream>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -28,12 +30,12 @@ std::string format_line(const std::string& file, const std::string& field, int l
     if (column > 0) out += ":" + std::to_string(column);
   }
   out += ": ";
-  if (!field.empty()) out += field + ": ";
+  // A key path is cut, so that a 1 MB key does not make a 1 MB message.
+  constexpr std::size_t kMaxField = 120;
+  if (!field.empty()) out += (field.size() > kMaxField ? field.substr(0, kMaxField) + "..." : field) + ": ";
   out += message;
-  // One line whatever a key, a name or yaml-cpp put in it.
-  std::replace_if(
-      out.begin(), out.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  return out;
+  // One printable line whatever a key, a name or yaml-cpp put in it.
+  return printable_line(out);
 }
 
 // A value being read: its node, its key path ("robots[1].start") and where it is in the file.
@@ -119,6 +121,9 @@ std::string unknown_key_message(std::string_view key, std::span<const std::strin
   std::string_view best;
   std::size_t best_distance = 3;
   for (std::string_view k : known) {
+    // The distance is at least the difference in length: a long key needs no table.
+    const std::size_t longer = std::max(key.size(), k.size());
+    if (longer - std::min(key.size(), k.size()) >= best_distance) continue;
     const std::size_t d = edit_distance(key, k);
     if (d < best_distance && d < key.size()) {
       best = k;
@@ -175,16 +180,14 @@ class Reader {
                   ", got " + describe(f.node));
     }
     std::vector<Map::Entry> entries;
+    std::unordered_map<std::string, int> first_line;  // a hash, not a scan of the keys before
     for (auto it = f.node.begin(); it != f.node.end(); ++it) {
       const YAML::Node key = it->first;
       if (!key.IsScalar()) fail(f.path, key.Mark(), "keys must be plain names, got " + describe(key));
       const std::string name = key.Scalar();
       const std::string path = child_path(f.path, name);
-      for (const Map::Entry& e : entries) {
-        if (e.key == name) {
-          fail(path, key.Mark(),
-               "duplicate key (first given at line " + std::to_string(e.key_node.Mark().line + 1) + ")");
-        }
+      if (const auto [seen, fresh] = first_line.try_emplace(name, key.Mark().line + 1); !fresh) {
+        fail(path, key.Mark(), "duplicate key (first given at line " + std::to_string(seen->second) + ")");
       }
       entries.push_back({name, key, Field{it->second, path, value_mark(key, it->second)}});
     }
@@ -493,6 +496,53 @@ YAML::Mark locate(const YAML::Node& root, std::string_view path) {
   return mark;
 }
 
+// Where each document of the stream starts, for the first few documents only. yaml-cpp 0.7.0's
+// parser does not consume a stray ',' outside a flow collection: every further
+// HandleNextDocument returns another empty document at the same place, which is why LoadAll
+// never returns on such a file (yaml-cpp issue #1040, fixed upstream by PR #1319, not in
+// Debian 12). Stopping after a few documents, and at a document that starts where the one
+// before did, bounds the work whatever the text.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The one document of text, or a ScenarioError: none, more than one, or a token the parser
+// would loop on.
+YAML::Node single_document(const Reader& reader, const std::string& text) {
+  DocumentStarts starts;
+  {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    for (int k = 0; k < 3 && parser.HandleNextDocument(starts); ++k) {
+      const std::size_t n = starts.starts.size();
+      if (n >= 2 && starts.starts[n - 1].pos == starts.starts[n - 2].pos) {
+        const YAML::Mark& at = starts.starts[n - 1];
+        const auto pos = static_cast<std::size_t>(std::max(at.pos, 0));
+        const std::string token = pos < text.size() ? text.substr(pos, 1) : std::string();
+        reader.fail("", at, "invalid yaml: unexpected '" + shown(token) + "' where a document should start");
+      }
+    }
+  }
+  if (starts.starts.size() > 1) {
+    reader.fail("", starts.starts[1], "more than one yaml document: a file holds one scenario");
+  }
+  YAML::Node root = YAML::Load(text);
+  if (starts.starts.empty() || root.IsNull()) {
+    reader.fail("", YAML::Mark::null_mark(), "empty file: expected a map with name, bounds and robots");
+  }
+  return root;
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::string file, std::string field, int line, int column,
@@ -505,21 +555,16 @@ ScenarioError::ScenarioError(std::string file, std::string field, int line, int 
 
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   const Reader reader(file);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    root = single_document(reader, std::string(text));
+  } catch (const ScenarioError&) {
+    throw;
   } catch (const YAML::Exception& e) {
     reader.fail("", e.mark, "invalid yaml: " + e.msg);
   } catch (const std::exception& e) {
     reader.fail("", YAML::Mark::null_mark(), std::string("invalid yaml: ") + e.what());
   }
-  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
-    reader.fail("", YAML::Mark::null_mark(), "empty file: expected a map with name, bounds and robots");
-  }
-  if (documents.size() > 1) {
-    reader.fail("", documents[1].Mark(), "more than one yaml document: a file holds one scenario");
-  }
-  const YAML::Node& root = documents[0];
 
   Scenario scenario;
   try {
@@ -543,7 +588,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   return scenario;
 }
 
-std::string read_text_file(const std::filesystem::path& path) {
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
   const std::string file = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -555,16 +600,27 @@ std::string read_text_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(file, "", 0, 0, "cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read by chunks up to one byte past the limit, so a device (/dev/zero) or a huge file stops
+  // there instead of filling memory.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= max_bytes) {
+    in.read(chunk, static_cast<std::streamsize>(std::min(sizeof chunk, max_bytes + 1 - text.size())));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    text.append(chunk, got);
+    if (got == 0 || !in) break;
+  }
   if (in.bad()) throw ScenarioError(file, "", 0, 0, "cannot read the file");
-  return std::move(text).str();
+  if (text.size() > max_bytes) {
+    throw ScenarioError(file, "", 0, 0, "too large: more than " + std::to_string(max_bytes) + " bytes");
+  }
+  return text;
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {
   std::string text;
   try {
-    text = read_text_file(path);
+    text = read_text_file(path, kMaxScenarioBytes);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::exception& e) {

@@ -23,6 +23,8 @@
 // The grid is stored in 32 x 32 tiles made on first write, so a robot's memory grows with what
 // it has seen, not with the arena.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -80,6 +82,13 @@ class MemoryMap {
   /// Flags as seen every cell whose centre is within range of p; appends the newly seen to fresh.
   void see(Vec2 p, double range, std::vector<MapCell>* fresh);
 
+  /// sense() and see() map no further than this many cells from the robot, whatever the sensor
+  /// range: the work of one call stays bounded (issue 11.2), and 512 cells is beyond the default
+  /// range (15 m) at the finest resolution (0.05 m).
+  static constexpr double kMaxViewCells = 512.0;
+  /// The range sense() and see() map within, for a sensor range [m].
+  double view_range(double sensor_range) const { return std::min(sensor_range, kMaxViewCells * resolution_); }
+
   /// The box of cells that have any flag: [min_x, min_y] to [max_x, max_y]; empty() if none.
   bool empty() const { return min_x_ > max_x_; }
   std::int32_t min_x() const { return min_x_; }
@@ -128,6 +137,12 @@ class GoalField {
   double at(Vec2 p) const;
   /// True when p lies in the box the field covers.
   bool covers(Vec2 p) const;
+  /// True when the box was cut to kMaxSide cells and p is within a quarter of it of a side cut
+  /// off: time for a field round where the robot now is.
+  bool near_cut(Vec2 p) const;
+
+  /// Most cells a side of the field's box: 768, beyond every arena of scenarios/ at 0.5 m.
+  static constexpr std::int32_t kMaxSide = 768;
   /// The way down the field from p to the goal: cell centres, each the lowest neighbour of the
   /// one before, at most max_cells of them; empty when p's cell has no finite value.
   std::vector<Vec2> descent(Vec2 p, std::size_t max_cells) const;
@@ -138,6 +153,7 @@ class GoalField {
 
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  std::array<bool, 4> cut_{};  // sides cut off: low x, low y, high x, high y
   std::vector<double> value_;
 };
 

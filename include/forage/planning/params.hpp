@@ -6,6 +6,7 @@
 // "planner.<key>".
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -76,11 +77,12 @@ constexpr std::array<ParamSpec<P>, N> with_rule(std::array<ParamSpec<P>, N> tabl
   return table;
 }
 
-/// A number as a message shows it: shortest round-trip form, no run of zeros.
+/// A number as a message shows it: the shortest text that reads back as v ("1e+300", "0.05"),
+/// not std::to_string's 309 digits or its "0.000000".
 inline std::string param_number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
 }
 
 /// The defaults of a planner for a robot: the struct's own, with every derived one resolved.
