@@ -12,12 +12,9 @@
 namespace forage {
 namespace {
 
-void BM_Sensing(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const double density = 0.005;  // discs per m^2: the swarm benchmark's 5,000 per km^2
-  const double side = std::sqrt(static_cast<double>(n) / density);
-  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11));
-  std::mt19937_64 rng(3);
+/// Times World::query from 1024 random points of the square [0, side]^2, in turn, and counts
+/// what each sees (the counter sensed_per_query).
+void time_queries(benchmark::State& state, const World& world, double side, double range, std::mt19937_64& rng) {
   std::vector<Vec2> queries(1024);
   for (Vec2& q : queries) {
     q = {side * static_cast<double>(rng() >> 11) * 0x1.0p-53, side * static_cast<double>(rng() >> 11) * 0x1.0p-53};
@@ -25,13 +22,22 @@ void BM_Sensing(benchmark::State& state) {
   std::vector<ObstacleHit> hits;
   std::size_t k = 0, seen = 0;
   for (auto _ : state) {
-    world.query(queries[k++ & 1023], 15.0, 0.0, hits);
+    world.query(queries[k++ & 1023], range, 0.0, hits);
     seen += hits.size();
     benchmark::DoNotOptimize(hits.data());
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["obstacles"] = static_cast<double>(n);
   state.counters["sensed_per_query"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
+}
+
+void BM_Sensing(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const double density = 0.005;  // discs per m^2: the swarm benchmark's 5,000 per km^2
+  const double side = std::sqrt(static_cast<double>(n) / density);
+  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11));
+  std::mt19937_64 rng(3);
+  time_queries(state, world, side, 15.0, rng);
+  state.counters["obstacles"] = static_cast<double>(n);
 }
 BENCHMARK(BM_Sensing)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000);
 
@@ -56,20 +62,8 @@ void BM_GridSensing(benchmark::State& state) {
   const Grid grid{make_grid_data(n, n, h, std::move(cells), true), {}};
   const double side = n * h;
   const World world({{0.0, 0.0}, {side, side}}, {Obstacle{grid, {}}});
-  std::vector<Vec2> queries(1024);
-  for (Vec2& q : queries) {
-    q = {side * static_cast<double>(rng() >> 11) * 0x1.0p-53, side * static_cast<double>(rng() >> 11) * 0x1.0p-53};
-  }
-  std::vector<ObstacleHit> hits;
-  std::size_t k = 0, seen = 0;
-  for (auto _ : state) {
-    world.query(queries[k++ & 1023], 5.0, 0.0, hits);
-    seen += hits.size();
-    benchmark::DoNotOptimize(hits.data());
-  }
-  state.SetItemsProcessed(state.iterations());
+  time_queries(state, world, side, 5.0, rng);
   state.counters["cells"] = static_cast<double>(n) * n;
-  state.counters["sensed_per_query"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_GridSensing)->Arg(200)->Arg(4000)->Unit(benchmark::kMicrosecond);
 

@@ -5,12 +5,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string_view>
 
 #include "forage/io/figures.hpp"
 #include "forage/io/run_reader.hpp"
+#include "fuzz_guard.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -20,23 +19,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     parts[k] = text.substr(0, nul);
     text = nul == std::string_view::npos ? std::string_view() : text.substr(nul + 1);
   }
-  try {
+  return forage::fuzz::guarded([&] {
     const forage::io::RunRecord run = forage::io::parse_run_files(
         {.summary_json = parts[0], .scenario_yaml = parts[1], .trajectory_csv = parts[2]});
     for (const forage::io::Figure f : forage::io::kAllFigures) {
       (void)forage::io::render_figure(f, forage::io::ImageFormat::Svg, run.scenario, run.trace, {.width = 400});
     }
-  } catch (const forage::io::ScenarioError& e) {
-    for (const char c : std::string_view(e.what())) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u < 0x20 || u == 0x7f) {
-        std::fprintf(stderr, "message is not one printable line: %s\n", e.what());
-        std::abort();
-      }
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "escaped exception: %s\n", e.what());
-    std::abort();
-  }
-  return 0;
+  });
 }

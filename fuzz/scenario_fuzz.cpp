@@ -5,27 +5,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <string_view>
 
 #include "forage/io/scenario_loader.hpp"
+#include "fuzz_guard.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  try {
-    (void)forage::io::parse_scenario(text, "fuzz.yaml");
-  } catch (const forage::io::ScenarioError& e) {
-    for (const char c : std::string_view(e.what())) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u < 0x20 || u == 0x7f) {
-        std::fprintf(stderr, "message is not one printable line: %s\n", e.what());
-        std::abort();
-      }
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "escaped exception: %s\n", e.what());
-    std::abort();
-  }
-  return 0;
+  return forage::fuzz::guarded([&] { (void)forage::io::parse_scenario(text, "fuzz.yaml"); });
 }

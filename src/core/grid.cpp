@@ -227,8 +227,8 @@ SurfacePoint closest_point_on_grid(const Grid& g, Vec2 p, double max_distance) {
     const std::uint16_t dn = d.down[k];
     const std::uint16_t upc = d.up[k];
     const double gx = gap(u.ux, i);
-    if (dn != GridData::kNoCell) {
-      const std::int32_t j = cj - dn;
+    // The blocked cell (i, j): the nearest so far if its square is.
+    const auto consider = [&](std::int32_t j) {
       const double gy = gap(u.uy, j);
       const double d2 = gx * gx + gy * gy;
       if (d2 < best2 || (!found && d2 <= best2)) {
@@ -237,18 +237,9 @@ SurfacePoint closest_point_on_grid(const Grid& g, Vec2 p, double max_distance) {
         bx = std::clamp(u.ux, double(i), i + 1.0);
         by = std::clamp(u.uy, double(j), j + 1.0);
       }
-    }
-    if (upc != GridData::kNoCell && upc != 0) {
-      const std::int32_t j = cj + upc;
-      const double gy = gap(u.uy, j);
-      const double d2 = gx * gx + gy * gy;
-      if (d2 < best2 || (!found && d2 <= best2)) {
-        best2 = d2;
-        found = true;
-        bx = std::clamp(u.ux, double(i), i + 1.0);
-        by = std::clamp(u.uy, double(j), j + 1.0);
-      }
-    }
+    };
+    if (dn != GridData::kNoCell) consider(cj - dn);
+    if (upc != GridData::kNoCell && upc != 0) consider(cj + upc);
   };
   // Outwards from p's column; the columns' gaps only grow, so stop when both sides are past best.
   column(ci);
