@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -30,9 +31,11 @@ std::string range_text(const ParamInfo& p) {
 int params(const ParamsOptions& opt) {
   Scale scale;
   PlannerConfig file;
+  std::optional<Scenario> scenario;
   std::string for_what = "the reference robot (radius 0.5 m, wheel base 0.5 m, 2 m/s, 4 m/s^2, 15 m sensor, dt 0.05 s)";
   if (!opt.scenario.empty()) {
-    const Scenario s = io::load_scenario(opt.scenario);
+    scenario = io::load_scenario(opt.scenario);
+    const Scenario& s = *scenario;
     scale = scale_of(s);
     file = s.planner;
     for_what = fmt::format("{} (radius {:g} m, wheel base {:g} m, {:g} m/s, {:g} m/s^2, {:g} m sensor, dt {:g} s)",
@@ -64,10 +67,9 @@ int params(const ParamsOptions& opt) {
                  source, p.doc);
     }
   }
-  if (!opt.scenario.empty()) {
-    const Scenario s = io::load_scenario(opt.scenario);
-    fmt::print("\nsim.goal_tolerance {:g} m ({})\n", s.goal_tolerance(),
-               s.sim.goal_tolerance ? "given in the file" : "default 4·radius");
+  if (scenario) {
+    fmt::print("\nsim.goal_tolerance {:g} m ({})\n", scenario->goal_tolerance(),
+               scenario->sim.goal_tolerance ? "given in the file" : "default 4·radius");
   }
   return kExitOk;
 }

@@ -205,13 +205,7 @@ BfoPlanner::BfoPlanner(const BfoParams& params, const PlannerContext& context)
 PlanStep BfoPlanner::step(const Observation& obs) {
   bool trapped = false;
   PlanStep out = forager_.step(obs, trapped);
-  // The arc the robot drives to its target must keep a tenth of its radius (planning/safety.hpp).
-  const Guard g = guarded_speed(obs, out.target, out.max_speed, scale_, 0.1 * obs.robot_radius);
-  out.max_speed = g.max_speed;
-  if (g.stop) {
-    out.target = obs.pose.position;
-    out.mode = "brake";
-  }
+  guard_step(obs, scale_, out);  // the arc it drives to the target (planning/safety.hpp)
   if (trapped) {
     out.status = PlanStatus::Stuck;
     out.local_minimum = true;

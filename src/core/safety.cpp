@@ -59,6 +59,15 @@ Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const
   return {0.0, true};
 }
 
+void guard_step(const Observation& obs, const Scale& scale, PlanStep& out) {
+  const Guard g = guarded_speed(obs, out.target, out.max_speed, scale, 0.1 * obs.robot_radius);
+  out.max_speed = g.max_speed;
+  if (g.stop) {
+    out.target = obs.pose.position;
+    out.mode = "brake";
+  }
+}
+
 namespace {
 
 /// The least clearance over [0, horizon] of a body that drives from p straight to c at speed,

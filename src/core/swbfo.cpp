@@ -63,7 +63,7 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
   }
   if (params_.memory == 0.0) {
     PlanStep out = retreating_ ? retreat(obs) : forage(obs);
-    guard(obs, out);
+    guard_step(obs, context_.scale, out);
     return out;
   }
   std::vector<MapCell> fresh;
@@ -366,7 +366,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     out.target = p;
     out.mode = "brake";
   }
-  guard(obs, out);
+  guard_step(obs, context_.scale, out);
   if (trapped) {
     close_way(obs, out.mapped);
     out.local_minimum = true;
@@ -379,16 +379,6 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     }
   }
   return out;
-}
-
-void SwbfoPlanner::guard(const Observation& obs, PlanStep& out) const {
-  // The drive to the target is an arc: it must keep a tenth of the radius from what is sensed.
-  const Guard g = guarded_speed(obs, out.target, out.max_speed, context_.scale, 0.1 * obs.robot_radius);
-  out.max_speed = g.max_speed;
-  if (g.stop) {
-    out.target = obs.pose.position;
-    out.mode = "brake";
-  }
 }
 
 void SwbfoPlanner::refresh_field(const Observation& obs) {

@@ -45,7 +45,9 @@ TEST(Guard, AnArcThatWouldGrazeAPostIsSlowedOrStopped) {
   const Vec2 target{0.5, 0.5};
   ASSERT_LT(predicted_clearance(w.obs, target, 2.0, kJackal, horizon), 0.0);
   const Guard g = guarded_speed(w.obs, target, 2.0, kJackal, 0.025);
-  if (!g.stop) EXPECT_GE(predicted_clearance(w.obs, target, g.max_speed, kJackal, horizon), 0.025 - 1e-12);
+  if (!g.stop) {
+    EXPECT_GE(predicted_clearance(w.obs, target, g.max_speed, kJackal, horizon), 0.025 - 1e-12);
+  }
   EXPECT_LT(g.max_speed, 2.0);
 }
 

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "forage/geometry/vec2.hpp"
+#include "forage/planning/planner.hpp"
 #include "forage/planning/scale.hpp"
 #include "forage/sensing/observation.hpp"
 
@@ -30,6 +31,11 @@ struct Guard {
 /// than the robot is now when it is already within keep; stop when none does. The horizon is
 /// the time to stop from top speed plus two ticks.
 Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, double keep);
+
+/// The guard applied to a planner's step: its speed cap becomes guarded_speed's for keeping a
+/// tenth of the radius, and when no cap is safe its target becomes the robot's own position
+/// (mode `brake`). What bfo and swbfo do with every step.
+void guard_step(const Observation& obs, const Scale& scale, PlanStep& out);
 
 /// The least clearance of the body standing at p to the moving obstacles (other robots
 /// among them) over the next horizon seconds, each moved on at its velocity [m].

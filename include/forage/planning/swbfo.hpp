@@ -91,7 +91,6 @@ class SwbfoPlanner final : public LocalPlanner {
   std::optional<VirtualObstacle> virtual_obstacle_at(Vec2 trap_point, const Observation& obs) const;
   PlanStep retreat(const Observation& obs);
   void reset_progress(const Observation& obs);
-  void guard(const Observation& obs, PlanStep& out) const;
   bool path_blocked(const Observation& obs, Vec2 waypoint) const;
   // Memory mode.
   void remember(const Observation& obs, std::vector<MapCell>& fresh);
