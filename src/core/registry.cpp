@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <shared_mutex>
 #include <span>
 #include <string>
 
@@ -16,47 +19,81 @@ namespace forage {
 
 namespace {
 
-/// One entry per planner: how to check its parameters and how to build it.
-struct PlannerEntry {
-  std::string_view name;
-  std::vector<ParamInfo> (*describe)(const PlannerConfig&, const Scale&);
-  std::unique_ptr<LocalPlanner> (*make)(const PlannerConfig&, const PlannerContext&);
+/// The registered planners. A deque, so that a name handed out as a string_view stays valid
+/// when later planners are added.
+struct Registry {
+  std::shared_mutex mutex;
+  std::deque<PlannerRegistration> entries;
 };
 
-template <class Params, class Planner, const auto& Table>
-PlannerEntry entry(std::string_view name) {
-  return {name,
-          [](const PlannerConfig& c, const Scale& s) { return describe_params<Params>(std::span(Table), c, s); },
-          [](const PlannerConfig& c, const PlannerContext& ctx) -> std::unique_ptr<LocalPlanner> {
-            return std::make_unique<Planner>(read_params<Params>(c, std::span(Table), ctx.scale), ctx);
-          }};
+bool valid_name(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
 }
 
-const std::vector<PlannerEntry>& entries() {
-  static const std::vector<PlannerEntry> all = {
-      entry<ApfParams, ApfPlanner, kApfParamTable>("apf"),
-      entry<BfoParams, BfoPlanner, kBfoParamTable>("bfo"),
-      entry<SwbfoParams, SwbfoPlanner, kSwbfoParamTable>("swbfo"),
-      entry<Bug2Params, Bug2Planner, kBug2ParamTable>("bug2"),
-      entry<TangentBugParams, TangentBugPlanner, kTangentBugParamTable>("tangentbug"),
-  };
-  return all;
+void add(Registry& r, PlannerRegistration reg) {
+  if (!valid_name(reg.name)) {
+    throw InputError("planner.name", "a planner name must be 1 to 64 of [A-Za-z0-9_-], got '" + reg.name + "'");
+  }
+  if (!reg.describe || !reg.make) {
+    throw InputError("planner.name", "planner '" + reg.name + "' is registered without describe or make");
+  }
+  for (const PlannerRegistration& e : r.entries) {
+    if (e.name == reg.name) throw InputError("planner.name", "planner '" + reg.name + "' is already registered");
+  }
+  r.entries.push_back(std::move(reg));
 }
 
-const PlannerEntry& find(const PlannerConfig& config) {
-  for (const PlannerEntry& e : entries()) {
-    if (e.name == config.name) return e;
+Registry& registry() {
+  static Registry* r = [] {
+    auto* made = new Registry;  // never destroyed: a plugin's planner may outlive static destruction order
+    add(*made, planner_registration<ApfParams, ApfPlanner>(
+                   "apf", "artificial potential field (Khatib 1986), the classical baseline", std::span(kApfParamTable)));
+    add(*made, planner_registration<BfoParams, BfoPlanner>(
+                   "bfo", "bacterial foraging with Gaussian costs, one robot, no memory", std::span(kBfoParamTable)));
+    add(*made, planner_registration<SwbfoParams, SwbfoPlanner>(
+                   "swbfo", "swarm bacterial foraging with shared virtual obstacles (Abdi 2020)",
+                   std::span(kSwbfoParamTable)));
+    add(*made, planner_registration<Bug2Params, Bug2Planner>(
+                   "bug2", "Bug2 (Lumelsky and Stepanov 1987): the m-line and wall following",
+                   std::span(kBug2ParamTable)));
+    add(*made, planner_registration<TangentBugParams, TangentBugPlanner>(
+                   "tangentbug", "TangentBug (Kamon, Rivlin and Rimon 1998): range-sensor bug with tangent points",
+                   std::span(kTangentBugParamTable)));
+    return made;
+  }();
+  return *r;
+}
+
+/// The registration of config's planner. The reference stays valid: entries are never removed.
+const PlannerRegistration& find(std::string_view name) {
+  Registry& r = registry();
+  std::shared_lock lock(r.mutex);
+  for (const PlannerRegistration& e : r.entries) {
+    if (e.name == name) return e;
   }
   std::string known;
-  for (const PlannerEntry& e : entries()) known += (known.empty() ? "" : ", ") + std::string(e.name);
-  throw InputError("planner.name", "unknown planner '" + config.name + "' (known: " + known + ")");
+  for (const PlannerRegistration& e : r.entries) known += (known.empty() ? "" : ", ") + e.name;
+  throw InputError("planner.name", "unknown planner '" + std::string(name) + "' (known: " + known + ")");
 }
 
 }  // namespace
 
+void register_planner(PlannerRegistration registration) {
+  Registry& r = registry();
+  std::unique_lock lock(r.mutex);
+  add(r, std::move(registration));
+}
+
+std::string planner_summary(std::string_view name) { return find(name).summary; }
+
 std::vector<std::string_view> planner_names() {
+  Registry& r = registry();
+  std::shared_lock lock(r.mutex);
   std::vector<std::string_view> names;
-  for (const PlannerEntry& e : entries()) names.push_back(e.name);
+  for (const PlannerRegistration& e : r.entries) names.push_back(e.name);
   return names;
 }
 
@@ -134,7 +171,7 @@ PlannerConfig apply_planner(const PlannerConfig& file, std::string_view name,
 }
 
 std::vector<ParamInfo> planner_params(const PlannerConfig& config, const Scale& scale) {
-  std::vector<ParamInfo> out = find(config).describe(config, scale);
+  std::vector<ParamInfo> out = find(config.name).describe(config, scale);
   // A derived default must lie in its range like a given value (a tiny robot, say, would ask for
   // a finer memory map than the range allows: the rule clamps it, and this checks it did).
   for (const ParamInfo& p : out) {
@@ -148,7 +185,7 @@ std::vector<ParamInfo> planner_params(const PlannerConfig& config, const Scale& 
 }
 
 std::unique_ptr<LocalPlanner> make_planner(const PlannerConfig& config, const PlannerContext& context) {
-  return find(config).make(config, context);
+  return find(config.name).make(config, context);
 }
 
 }  // namespace forage
