@@ -200,12 +200,12 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
 }
 
 BfoPlanner::BfoPlanner(const BfoParams& params, const PlannerContext& context)
-    : forager_(params, context.seed, context.scale), scale_(context.scale) {}
+    : forager_(params, context.seed, context.scale), scale_(context.scale), guard_(context.scale) {}
 
 PlanStep BfoPlanner::step(const Observation& obs) {
   bool trapped = false;
   PlanStep out = forager_.step(obs, trapped);
-  guard_step(obs, scale_, out);  // the arc it drives to the target (planning/safety.hpp)
+  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
   if (trapped) {
     out.status = PlanStatus::Stuck;
     out.local_minimum = true;

@@ -4,103 +4,104 @@
 #include <cmath>
 #include <limits>
 
-#include "forage/planning/bfo.hpp"
+#include "forage/planning/range_scan.hpp"
 
 namespace forage {
 
 double m_line_distance(Vec2 p, Vec2 a, Vec2 b) { return segment_distance(p, a, b); }
 
-Vec2 follow_direction(Vec2 p, Vec2 c, double clearance, double wanted, double gain) {
-  const Vec2 n = normalized(p - c);       // from the boundary towards the robot
-  const Vec2 tangent{n.y, -n.x};          // the boundary on the right
-  const double bend = std::clamp(gain * (clearance - wanted), -1.0, 1.0);  // > 0: too far off
-  return normalized(tangent - n * bend);
-}
-
-namespace {
-
-/// The clearance of the body at q to the sensed obstacles of the given kinds.
-double clearance_at(const Observation& obs, Vec2 q, bool robots) {
-  double c = std::numeric_limits<double>::infinity();
-  for (const SensedObstacle& o : obs.obstacles) {
-    if (!robots && o.kind == SensedKind::Robot) continue;
-    c = std::min(c, surface_distance(o, q) - obs.robot_radius);
+FollowRay follow_ray(const RangeScan& scan, double heading, double length) {
+  const int n = scan.size();
+  int from = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!scan.blocked(i)) continue;
+    if (wrap_angle(scan.angle(i) - heading) > 0.26) continue;  // on the left: not the followed side
+    if (from < 0 || scan.rho[i] < scan.rho[from]) from = i;
   }
-  return c;
+  if (from < 0) return {.lost = true, .ray = -1};
+  for (int k = 1; k < n; ++k) {
+    const int i = (from + k) % n;
+    if (scan.rho[i] >= std::min(length, scan.range)) return {.lost = false, .ray = i};
+  }
+  return {.lost = false, .ray = -1};
 }
 
-Vec2 rotate(Vec2 v, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
-
-}  // namespace
 
 Bug2Planner::Bug2Planner(const Bug2Params& params, const PlannerContext& context)
-    : params_(params), context_(context) {}
+    : params_(params), context_(context), guard_(context.scale) {}
 
 PlanStep Bug2Planner::step(const Observation& obs) {
+  PlanStep out = plan(obs);
+  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
+  return out;
+}
+
+PlanStep Bug2Planner::plan(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   if (!started_) {
     started_ = true;
     m_start_ = p;
   }
   PlanStep out;
-  out.max_speed = regulated_speed(obs, context_.scale);
-  const double keep = 0.5 * params_.follow_distance;  // the least clearance a target may have
   const Vec2 to_goal = normalized(obs.goal - p);
   const double goal_distance = distance(p, obs.goal);
+  // The scan of the obstacles grown by the radius and follow_distance, ray 0 towards the goal:
+  // a ray free for `step` is a way that keeps follow_distance all along. Robots below this one
+  // are obstacles, the others are waited for (so two robots never wait for each other).
+  const double inflation = obs.robot_radius + params_.follow_distance;
+  const double range = std::max(obs.sensor_range - inflation, 1e-3);
+  const int rays = std::clamp(static_cast<int>(std::lround(params_.rays)), 8, 3600);
+  const RangeScan scan = range_scan(p, obs.obstacles, inflation, rays, range, angle_of(to_goal), context_.robot_index);
+  const double reach = std::min(params_.step, goal_distance);
+  const bool goal_way_free = scan.rho[0] >= std::min(reach, scan.range);
+  out.max_speed = ahead_speed(scan, obs.pose.yaw, context_.scale);  // the guard does the rest
 
   if (following_) {
     const bool on_m_line = m_line_distance(p, m_start_, obs.goal) < params_.leave_tolerance;
-    const bool way_free = clearance_at(obs, p + to_goal * params_.step, true) > params_.follow_distance;
-    if (on_m_line && goal_distance < hit_goal_distance_ - params_.leave_tolerance && way_free) {
+    if (on_m_line && goal_distance < hit_goal_distance_ - params_.leave_tolerance && goal_way_free) {
       following_ = false;  // Bug2's leave point
     }
-    // Bug2 would declare the goal unreachable on coming back to the hit point. Following "the
-    // closest sensed surface" can jump to the facing wall of a corridor, so the robot may come
-    // back without having gone round one obstacle: that test is not sound here, and is left out
-    // (the robot follows on, and a run that cannot end ends at max_time).
+    // Bug2 would declare the goal unreachable on coming back to the hit point. The followed
+    // boundary is the grown obstacles' as the sensor shows them, which changes as the robot
+    // moves (a gap opens to view, a moving obstacle passes): that test is not sound here, and
+    // is left out (the robot follows on, and a run that cannot end ends at max_time).
   }
 
   if (!following_) {
-    const Vec2 ahead = p + to_goal * params_.step;
-    if (clearance_at(obs, ahead, false) > params_.follow_distance) {
-      if (clearance_at(obs, ahead, true) < keep) {
-        out.target = p;  // a robot in the way: let it pass
-        out.mode = "wait";
-        return out;
-      }
-      out.target = ahead;
-      out.mode = "m-line";
-      return out;
-    }
+    if (goal_way_free) return drive(obs, p + to_goal * reach, "m-line", out);
     following_ = true;
     hit_point_ = p;
     hit_goal_distance_ = goal_distance;
+    heading_ = to_goal;
   }
 
-  // Follow the closest static boundary, turning left where it closes in ahead (a concave corner).
-  const SensedObstacle* nearest = nullptr;
-  for (const SensedObstacle& o : obs.obstacles) {
-    if (o.kind == SensedKind::Robot) continue;
-    if (nearest == nullptr || o.surface.distance < nearest->surface.distance) nearest = &o;
-  }
   out.mode = "follow";
-  if (nearest == nullptr) {  // lost it (a moving obstacle that left): back to the m-line
+  const FollowRay f = follow_ray(scan, angle_of(heading_), params_.step);
+  if (f.lost) {  // nothing on the right within range (a moving obstacle left): back to the m-line
     following_ = false;
-    out.target = p + to_goal * params_.step;
-    return out;
+    return drive(obs, p + to_goal * reach, "m-line", out);
   }
-  const double clearance = nearest->surface.distance - obs.robot_radius;
-  Vec2 dir = follow_direction(p, nearest->surface.point, clearance, params_.follow_distance, params_.follow_gain);
-  for (int k = 0; k < 8 && clearance_at(obs, p + dir * params_.step, false) < keep; ++k) dir = rotate(dir, 0.3927);
-  if (clearance_at(obs, p + dir * params_.step, true) < keep) {
+  if (f.ray < 0) {  // walled in within a step all round: wait for the way to clear
     out.target = p;
     out.mode = "wait";
     return out;
   }
-  out.target = p + dir * params_.step;
+  heading_ = scan.direction(f.ray);
+  return drive(obs, p + heading_ * params_.step, "follow", out);
+}
+
+PlanStep Bug2Planner::drive(const Observation& obs, Vec2 target, std::string_view mode, PlanStep out) const {
+  // Another robot this one gives way to near the target: let it pass.
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (o.kind == SensedKind::Robot && o.id >= context_.robot_index &&
+        surface_distance(o, target) - obs.robot_radius < 0.5 * params_.follow_distance) {
+      out.target = obs.pose.position;
+      out.mode = "wait";
+      return out;
+    }
+  }
+  out.target = target;
+  out.mode = mode;
   return out;
 }
 

@@ -18,54 +18,109 @@ RobotParams robot_of(const Scale& s) {
 
 }  // namespace
 
-double predicted_clearance(const Observation& obs, Vec2 target, double max_speed, const Scale& scale,
-                           double horizon) {
-  const RobotParams robot = robot_of(scale);
+namespace {
+
+/// The sensed obstacles that a drive of `horizon` seconds can come near.
+void near_obstacles(const Observation& obs, const Scale& scale, double horizon,
+                    std::vector<const SensedObstacle*>& near) {
   const double reach = scale.max_speed * horizon + scale.radius;
-  thread_local std::vector<const SensedObstacle*> near;
   near.clear();
   for (const SensedObstacle& o : obs.obstacles) {
     if (o.surface.distance - obs.robot_radius < reach + norm(o.velocity) * horizon) near.push_back(&o);
   }
+}
+
+/// The least clearance of the body over a predicted drive: `drive_ticks` ticks of tracking
+/// target at the cap, then, with `then_brake`, both wheels braked to a stop (the zero command,
+/// which is what a target at the robot's own position gives).
+double predicted_drive(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, int drive_ticks,
+                       bool then_brake) {
+  const int brake_ticks = then_brake ? static_cast<int>(std::ceil(scale.max_speed / scale.max_accel / scale.dt)) + 1 : 0;
+  thread_local std::vector<const SensedObstacle*> near;
+  near_obstacles(obs, scale, (drive_ticks + brake_ticks) * scale.dt, near);
   double least = std::numeric_limits<double>::infinity();
   if (near.empty()) return least;
-  DiffDriveState state{obs.pose, obs.wheel_speeds.x, obs.wheel_speeds.y};
+  const RobotParams robot = robot_of(scale);
   const TrackingParams tracking = TrackingParams::for_robot(robot);
-  const int ticks = std::max(1, static_cast<int>(std::ceil(horizon / scale.dt)));
-  for (int k = 1; k <= ticks; ++k) {
-    state = integrate(state, track(state, target, max_speed, robot, tracking), robot, scale.dt);
+  DiffDriveState state{obs.pose, obs.wheel_speeds.x, obs.wheel_speeds.y};
+  for (int k = 1; k <= drive_ticks + brake_ticks; ++k) {
+    const WheelCommand command = k <= drive_ticks ? track(state, target, max_speed, robot, tracking) : WheelCommand{};
+    state = integrate(state, command, robot, scale.dt);
     const double t = k * scale.dt;
     for (const SensedObstacle* o : near) {
       const Vec2 q = state.pose.position - o->velocity * t;  // in the obstacle's frame at the observation
       least = std::min(least, surface_distance(*o, q) - obs.robot_radius);
     }
+    if (k > drive_ticks && state.v_left == 0.0 && state.v_right == 0.0) break;
   }
   return least;
+}
+
+/// The horizon of the guard: the time to stop from top speed, and two ticks.
+double guard_horizon(const Scale& scale) { return scale.max_speed / scale.max_accel + 2.0 * scale.dt; }
+
+/// What a drive keeps: the least of its clearance over the horizon and of its clearance when
+/// it brakes after one tick. The second makes braking a safe way out at the next tick, so that
+/// the guard never lets the robot into a state from which no command is safe.
+double drive_clearance(const Observation& obs, Vec2 target, double max_speed, const Scale& scale) {
+  const int ticks = std::max(1, static_cast<int>(std::ceil(guard_horizon(scale) / scale.dt)));
+  return std::min(predicted_drive(obs, target, max_speed, scale, ticks, false),
+                  predicted_drive(obs, target, max_speed, scale, 1, true));
+}
+
+}  // namespace
+
+double predicted_clearance(const Observation& obs, Vec2 target, double max_speed, const Scale& scale,
+                           double horizon) {
+  const int ticks = std::max(1, static_cast<int>(std::ceil(horizon / scale.dt)));
+  return predicted_drive(obs, target, max_speed, scale, ticks, false);
 }
 
 Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, double keep) {
   double now = std::numeric_limits<double>::infinity();
   for (const SensedObstacle& o : obs.obstacles) now = std::min(now, o.surface.distance - obs.robot_radius);
-  const double horizon = scale.max_speed / scale.max_accel + 2.0 * scale.dt;
+  const double horizon = guard_horizon(scale);
   if (now > scale.max_speed * horizon + keep) return {max_speed, false};  // nothing within reach
   const double wanted = std::min(keep, now);
+  // When no cap keeps `wanted`, the robot brakes, which the last tick's check made safe; if it
+  // is not (something new came into view), the least bad of braking and the caps is taken.
+  Guard best{0.0, true, false};
+  double best_clearance = predicted_drive(obs, obs.pose.position, 0.0, scale, 0, true);
   double cap = std::min(max_speed, scale.max_speed);
   for (int k = 0; k < 5; ++k, cap *= 0.5) {
-    if (predicted_clearance(obs, target, cap, scale, horizon) >= wanted) return {cap, false};
+    const double c = drive_clearance(obs, target, cap, scale);
+    if (c >= wanted) return {cap, false};
+    if (c > best_clearance) best = {cap, false, false}, best_clearance = c;
   }
   // A turn on the spot keeps the body where it is, but only once the wheels have braked the
   // forward speed they have: predicted like the others.
-  if (predicted_clearance(obs, target, 0.0, scale, horizon) >= wanted) return {0.0, false};
-  return {0.0, true};
+  const double turn = drive_clearance(obs, target, 0.0, scale);
+  if (turn >= wanted) return {0.0, false};
+  if (turn > best_clearance) best = {0.0, false, false}, best_clearance = turn;
+  best.kept = best.stop && best_clearance >= wanted;  // braking, made safe by the last tick's check
+  return best;
 }
 
-void guard_step(const Observation& obs, const Scale& scale, PlanStep& out) {
-  const Guard g = guarded_speed(obs, out.target, out.max_speed, scale, 0.1 * obs.robot_radius);
+void StepGuard::apply(const Observation& obs, PlanStep& out) {
+  const double keep = 0.1 * obs.robot_radius;
+  const Guard g = guarded_speed(obs, out.target, out.max_speed, scale_, keep);
+  const bool safe = g.kept && !g.stop;
+  if (!safe && last_valid_) {
+    if (drive_clearance(obs, last_target_, last_cap_, scale_) >= keep) {
+      out.target = last_target_;
+      out.max_speed = last_cap_;
+      out.mode = "guard";
+      return;  // the remembered drive stays the one to go on with
+    }
+  }
   out.max_speed = g.max_speed;
   if (g.stop) {
     out.target = obs.pose.position;
     out.mode = "brake";
   }
+  last_valid_ = safe;
+  last_target_ = out.target;
+  last_cap_ = out.max_speed;
 }
 
 namespace {

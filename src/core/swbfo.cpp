@@ -48,6 +48,7 @@ Vec2 free_space_escape(const Observation& obs, double dis, double margin);
 SwbfoPlanner::SwbfoPlanner(const SwbfoParams& params, const PlannerContext& context)
     : params_(params),
       context_(context),
+      guard_(context.scale),
       forager_(params, context.seed, context.scale),
       map_(context.bounds, params.map_resolution) {}
 
@@ -63,7 +64,7 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
   }
   if (params_.memory == 0.0) {
     PlanStep out = retreating_ ? retreat(obs) : forage(obs);
-    guard_step(obs, context_.scale, out);
+    guard_.apply(obs, out);
     return out;
   }
   std::vector<MapCell> fresh;
@@ -366,7 +367,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     out.target = p;
     out.mode = "brake";
   }
-  guard_step(obs, context_.scale, out);
+  guard_.apply(obs, out);
   if (trapped) {
     close_way(obs, out.mapped);
     out.local_minimum = true;

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "forage/planning/bfo.hpp"
+#include "forage/planning/safety.hpp"
 
 namespace forage {
 
@@ -22,16 +23,6 @@ constexpr double kRevisitRadius = 2.0;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// The first t >= 0 with |o + t u - c| <= r for o outside the circle; infinity if none.
-double ray_circle(Vec2 o, Vec2 u, Vec2 c, double r) {
-  const Vec2 m = o - c;
-  const double b = dot(u, m);
-  const double disc = b * b - (norm2(m) - r * r);
-  if (disc < 0.0) return kInf;
-  const double t = -b - std::sqrt(disc);
-  return t >= 0.0 ? t : kInf;
-}
 
 /// What identifies an obstacle from tick to tick (its index in the observation does not).
 std::int64_t key_of(const SensedObstacle& o) {
@@ -67,99 +58,6 @@ bool grown_touch(const SensedObstacle& x, const SensedObstacle& y, double inflat
 }
 
 }  // namespace
-
-double ray_capsule(Vec2 o, Vec2 u, const Capsule& c) {
-  const Vec2 d = o - closest_point_on_segment(o, c.a, c.b);
-  if (norm2(d) <= c.radius * c.radius) return dot(u, d) <= 0.0 ? 0.0 : kInf;
-  // Outside: the first entry is the nearest crossing of an end circle or of a side of the slab
-  // between them (every such crossing is a point of the capsule).
-  double t = std::min(ray_circle(o, u, c.a, c.radius), ray_circle(o, u, c.b, c.radius));
-  const Vec2 ab = c.b - c.a;
-  const double len = norm(ab);
-  if (len > 0.0) {
-    const Vec2 e = ab / len;
-    const double den = cross(e, u);
-    if (std::abs(den) > 1e-12) {
-      const double off = cross(e, o - c.a);
-      for (const double side : {-c.radius, c.radius}) {
-        const double s = (side - off) / den;  // cross(e, o + s u - a) = side
-        if (s < 0.0 || s >= t) continue;
-        const double along = dot(e, o + u * s - c.a);
-        if (along >= 0.0 && along <= len) t = s;
-      }
-    }
-  }
-  return t;
-}
-
-void obstacle_capsules(const SensedObstacle& o, double inflation, std::vector<Capsule>& out) {
-  const Vec2 off = o.offset;
-  if (const auto* c = std::get_if<Circle>(o.shape)) {
-    out.push_back({c->center + off, c->center + off, c->radius + inflation});
-  } else if (const auto* w = std::get_if<Wall>(o.shape)) {
-    for (std::size_t i = 0; i + 1 < w->points.size(); ++i) {
-      out.push_back({w->points[i] + off, w->points[i + 1] + off, 0.5 * w->thickness + inflation});
-    }
-  } else if (const auto* g = std::get_if<Polygon>(o.shape)) {
-    const std::size_t n = g->points.size();
-    for (std::size_t i = 0; i < n; ++i) out.push_back({g->points[i] + off, g->points[(i + 1) % n] + off, inflation});
-  }
-}
-
-double RangeScan::angle(int i) const { return first_angle + 2.0 * kPi * i / size(); }
-Vec2 RangeScan::direction(int i) const { return from_angle(angle(i)); }
-
-bool in_graph(const SensedObstacle& o, std::uint32_t robots_below) {
-  return o.kind != SensedKind::Robot || o.id < robots_below;
-}
-
-RangeScan range_scan(Vec2 origin, std::span<const SensedObstacle> obstacles, double inflation, int rays,
-                     double range, double first_angle, std::uint32_t robots_below) {
-  RangeScan scan{origin, first_angle, range, inflation, std::vector<double>(rays, range), std::vector<int>(rays, -1)};
-  std::vector<Vec2> dirs(rays);
-  for (int i = 0; i < rays; ++i) dirs[i] = scan.direction(i);
-  const double spacing = 2.0 * kPi / rays;
-  std::vector<Capsule> capsules;
-  for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    if (!in_graph(obstacles[k], robots_below)) continue;
-    if (const auto* grid = std::get_if<Grid>(obstacles[k].shape)) {
-      const Grid moved{grid->data, grid->origin + obstacles[k].offset};
-      for (int i = 0; i < rays; ++i) {
-        const double t = ray_grid(moved, origin, dirs[i], inflation, range);
-        if (t < scan.rho[i]) {
-          scan.rho[i] = t;
-          scan.hit[i] = static_cast<int>(k);
-        }
-      }
-      continue;
-    }
-    capsules.clear();
-    obstacle_capsules(obstacles[k], inflation, capsules);
-    for (const Capsule& c : capsules) {
-      // Only the rays that can meet the capsule's bounding circle.
-      const Vec2 mid = (c.a + c.b) * 0.5;
-      const double bound = 0.5 * distance(c.a, c.b) + c.radius;
-      const double dm = distance(origin, mid);
-      if (dm - bound >= range) continue;
-      int lo = 0, hi = rays - 1;
-      if (dm > bound) {
-        const double alpha = angle_of(mid - origin) - first_angle;
-        const double beta = std::asin(bound / dm);
-        lo = static_cast<int>(std::floor((alpha - beta) / spacing));
-        hi = static_cast<int>(std::ceil((alpha + beta) / spacing));
-      }
-      for (int j = lo; j <= hi; ++j) {
-        const int i = ((j % rays) + rays) % rays;
-        const double t = ray_capsule(origin, dirs[i], c);
-        if (t < scan.rho[i]) {
-          scan.rho[i] = t;
-          scan.hit[i] = static_cast<int>(k);
-        }
-      }
-    }
-  }
-  return scan;
-}
 
 double graph_clearance(std::span<const SensedObstacle> obstacles, Vec2 p, std::uint32_t robots_below) {
   double c = kInf;
@@ -216,7 +114,7 @@ Vec2 follow_direction_sided(Vec2 p, Vec2 c, double clearance, double wanted, dou
 }
 
 TangentBugPlanner::TangentBugPlanner(const TangentBugParams& params, const PlannerContext& context)
-    : params_(params), context_(context) {}
+    : params_(params), context_(context), guard_(context.scale) {}
 
 void TangentBugPlanner::start_following(const Observation& obs, const RangeScan& scan, bool obstacle_on_right) {
   const Vec2 p = obs.pose.position;
@@ -364,6 +262,12 @@ PlanStep TangentBugPlanner::drive(const Observation& obs, Vec2 target, std::stri
 }
 
 PlanStep TangentBugPlanner::step(const Observation& obs) {
+  PlanStep out = plan(obs);
+  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
+  return out;
+}
+
+PlanStep TangentBugPlanner::plan(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   const Vec2 goal = obs.goal;
   const double goal_distance = distance(p, goal);
@@ -374,12 +278,7 @@ PlanStep TangentBugPlanner::step(const Observation& obs) {
   const double range = std::max(obs.sensor_range - inflation, 1e-3);
   const int rays = std::clamp(static_cast<int>(std::lround(params_.rays)), 8, 3600);
   const RangeScan scan = range_scan(p, obs.obstacles, inflation, rays, range, angle_of(goal - p), yield_to());
-  // Slow down where the way ahead (along the heading) ends soon: the robot must be able to turn
-  // before it reaches the grown obstacle.
-  const double spacing = 2.0 * kPi / rays;
-  const int ahead = static_cast<int>(std::lround(wrap_angle(obs.pose.yaw - scan.first_angle) / spacing) + rays) % rays;
-  const double free_ahead = scan.rho[static_cast<std::size_t>(ahead)];
-  out.max_speed = std::min(out.max_speed, context_.scale.max_speed * std::clamp(free_ahead / (2.0 * context_.scale.body()), 0.15, 1.0));
+  out.max_speed = std::min(out.max_speed, ahead_speed(scan, obs.pose.yaw, context_.scale));
 
   if (mode_ == Mode::Leave) {
     // Towards the point seen closer to the goal than the boundary, until nearer than d_followed.

@@ -31,8 +31,8 @@ TEST(ScaleDefaults, TheReferenceRobotKeepsTheRoundOneValues) {
   EXPECT_EQ(s.progress_window, 60.0);
   EXPECT_EQ(s.record_spacing, 0.5);
   const TangentBugParams t = default_params<TangentBugParams>(kTangentBugParamTable, ref);
-  EXPECT_EQ(t.clearance, 0.75);
-  EXPECT_EQ(t.follow_distance, 1.5);
+  EXPECT_EQ(t.clearance, 0.2);  // round 2: BARN's gaps (docs/bench/barn.md)
+  EXPECT_EQ(t.follow_distance, 0.6);
 }
 
 TEST(ScaleDefaults, LengthsScaleWithTheBodyAndTimesWithTheBodyTime) {

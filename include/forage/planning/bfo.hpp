@@ -32,6 +32,7 @@
 
 #include "forage/planning/params.hpp"
 #include "forage/planning/planner.hpp"
+#include "forage/planning/safety.hpp"
 
 namespace forage {
 
@@ -140,6 +141,7 @@ class BfoPlanner final : public LocalPlanner {
  private:
   Forager forager_;
   Scale scale_;
+  StepGuard guard_;
 };
 
 }  // namespace forage

@@ -23,19 +23,35 @@ double predicted_clearance(const Observation& obs, Vec2 target, double max_speed
 
 struct Guard {
   double max_speed = 0.0;  ///< the speed cap to drive towards the target with [m/s]
-  bool stop = false;       ///< no cap is safe: brake both wheels (target the robot's own position)
+  bool stop = false;       ///< brake both wheels (target the robot's own position)
+  bool kept = true;        ///< the drive keeps the clearance asked for; false: the least bad one
 };
 
 /// The largest speed cap of max_speed, max_speed/2, ... max_speed/16, then 0 (a turn on the
 /// spot), at which the predicted drive keeps `keep` [m] of clearance, or does not come closer
-/// than the robot is now when it is already within keep; stop when none does. The horizon is
-/// the time to stop from top speed plus two ticks.
+/// than the robot is now when it is already within keep. The drive is predicted over the time
+/// to stop from top speed plus two ticks, and also braked to a stop after one tick: so braking
+/// stays a safe way out next tick. When no cap does, brake; and when braking does not keep it
+/// either (an obstacle newly in view), the least bad of braking and the caps (kept = false).
 Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, double keep);
 
-/// The guard applied to a planner's step: its speed cap becomes guarded_speed's for keeping a
-/// tenth of the radius, and when no cap is safe its target becomes the robot's own position
-/// (mode `brake`). What bfo and swbfo do with every step.
-void guard_step(const Observation& obs, const Scale& scale, PlanStep& out);
+/// The guard applied to a planner's step, what bfo, swbfo and tangentbug do with every step:
+/// its speed cap becomes guarded_speed's for keeping a tenth of the radius. When no cap of the
+/// new target is safe, the drive the guard let through last tick goes on, if it still keeps
+/// the clearance (a planner that changes its mind close to an obstacle is not left without a
+/// safe way: the one checked a tick ago over the time to stop still is one, less a tick);
+/// else the least bad of the caps and braking (mode `brake`, target the robot's own position).
+class StepGuard {
+ public:
+  explicit StepGuard(const Scale& scale) : scale_(scale) {}
+  void apply(const Observation& obs, PlanStep& out);
+
+ private:
+  Scale scale_;
+  bool last_valid_ = false;
+  Vec2 last_target_;
+  double last_cap_ = 0.0;
+};
 
 /// The least clearance of the body standing at p to the moving obstacles (other robots
 /// among them) over the next horizon seconds, each moved on at its velocity [m].

@@ -106,6 +106,7 @@ class SwbfoPlanner final : public LocalPlanner {
 
   SwbfoParams params_;
   PlannerContext context_;
+  StepGuard guard_;
   Forager forager_;
   std::vector<Vec2> path_;           // recorded trajectory, record_spacing apart
   bool retreating_ = false;

@@ -37,16 +37,18 @@
 
 #include "forage/planning/params.hpp"
 #include "forage/planning/planner.hpp"
+#include "forage/planning/range_scan.hpp"
+#include "forage/planning/safety.hpp"
 
 namespace forage {
 
 struct TangentBugParams {
   double step = 1.0;             ///< lookahead of the target [m], > 0; default one body diameter
-  /// Margin of the tangent graph beyond the robot's radius [m], > 0; default 0.75 body
+  /// Margin of the tangent graph beyond the robot's radius [m], > 0; default 0.2 body
   /// diameters. Larger passes obstacles wider; gaps narrower than 2 (radius + clearance) are
-  /// closed to the graph. Below follow_distance.
-  double clearance = 0.75;
-  double follow_distance = 1.5;  ///< clearance kept from the followed boundary [m], > 0; default 1.5 body diameters
+  /// closed to the graph (1.4 diameters by default). Below follow_distance.
+  double clearance = 0.2;
+  double follow_distance = 0.6;  ///< clearance kept from the followed boundary [m], > 0; default 0.6 body diameters
   double follow_gain = 1.0;      ///< how hard the robot steers back to follow_distance [1/m], > 0; default 1 / body diameter
   double rays = 360;             ///< rays of the range scan, 8..3600 (rounded); more resolves smaller gaps, costs more
   /// Rise of the heuristic distance over its least value that counts as a local minimum [m],
@@ -60,10 +62,10 @@ inline constexpr ParamSpec<TangentBugParams> kTangentBugParamTable[] = {
     {"step", &TangentBugParams::step, 0.0, kNoLimit, true, "m", "lookahead of the target", "2·radius",
      [](const Scale& s) { return s.body(); }},
     {"clearance", &TangentBugParams::clearance, 0.0, kNoLimit, true, "m",
-     "margin of the tangent graph beyond the radius", "0.75·(2·radius)",
-     [](const Scale& s) { return 0.75 * s.body(); }},
+     "margin of the tangent graph beyond the radius", "0.2·(2·radius)",
+     [](const Scale& s) { return 0.2 * s.body(); }},
     {"follow_distance", &TangentBugParams::follow_distance, 0.0, kNoLimit, true, "m",
-     "clearance kept from the followed boundary", "1.5·(2·radius)", [](const Scale& s) { return 1.5 * s.body(); }},
+     "clearance kept from the followed boundary", "0.6·(2·radius)", [](const Scale& s) { return 0.6 * s.body(); }},
     {"follow_gain", &TangentBugParams::follow_gain, 0.0, kNoLimit, true, "1/m",
      "steering gain back to follow_distance", "1 / (2·radius)", [](const Scale& s) { return 1.0 / s.body(); }},
     {"rays", &TangentBugParams::rays, 8.0, 3600.0, false, "-", "rays of the range scan"},
@@ -74,48 +76,6 @@ inline constexpr ParamSpec<TangentBugParams> kTangentBugParamTable[] = {
      "how far d_reach must be below d_followed to leave", "0.25·(2·radius)",
      [](const Scale& s) { return 0.25 * s.body(); }},
 };
-
-/// A circle of `radius` swept along the segment [a, b] (a == b: a circle): every obstacle
-/// shape, grown by the scan's inflation, is a union of these.
-struct Capsule {
-  Vec2 a;
-  Vec2 b;
-  double radius = 0.0;  ///< [m]
-};
-
-/// Distance along the unit direction u from o to the capsule; infinity if the ray misses. From
-/// inside the capsule a ray that heads deeper in (towards the core segment) is blocked at 0 and
-/// one that heads out is free, so a robot that has come too close still sees the way out.
-double ray_capsule(Vec2 o, Vec2 u, const Capsule& c);
-
-/// The capsules of a sensed obstacle grown by `inflation` [m]: a circle is one, a wall one per
-/// segment, a polygon one per edge (its interior is not needed: a ray from outside enters
-/// through an edge).
-void obstacle_capsules(const SensedObstacle& o, double inflation, std::vector<Capsule>& out);
-
-/// Whether a sensed obstacle is one of the tangent graph's: every true obstacle and edge of the
-/// bounds, and the robots whose index is below robots_below (those this robot gives way to).
-bool in_graph(const SensedObstacle& o, std::uint32_t robots_below);
-
-/// The range scan of the graph's obstacles grown by inflation: rays counter-clockwise from
-/// first_angle, each cut at range.
-struct RangeScan {
-  Vec2 origin;                 ///< [m]
-  double first_angle = 0.0;    ///< direction of ray 0 [rad]
-  double range = 0.0;          ///< [m]
-  double inflation = 0.0;      ///< [m]
-  std::vector<double> rho;     ///< free length of each ray [m]; == range: nothing in range
-  std::vector<int> hit;        ///< index in the observation's obstacles of what each ray hit; -1: none
-
-  int size() const { return static_cast<int>(rho.size()); }
-  double angle(int i) const;
-  Vec2 direction(int i) const;
-  Vec2 point(int i) const { return origin + direction(i) * rho[static_cast<std::size_t>(i)]; }
-  bool blocked(int i) const { return hit[static_cast<std::size_t>(i)] >= 0; }
-};
-
-RangeScan range_scan(Vec2 origin, std::span<const SensedObstacle> obstacles, double inflation, int rays,
-                     double range, double first_angle, std::uint32_t robots_below = 0);
 
 /// One node of the local tangent graph: where the scan jumps between rays `near` and `far`,
 /// the point at the near ray's length along the far ray (just clear of the blocking edge).
@@ -161,6 +121,9 @@ class TangentBugPlanner final : public LocalPlanner {
  private:
   enum class Mode { ToGoal, Follow, Leave };
 
+  /// The step before the guard.
+  PlanStep plan(const Observation& obs);
+
   /// One boundary-following step; none when nothing is left on the followed side.
   std::optional<PlanStep> follow(const Observation& obs, const RangeScan& scan, PlanStep out);
   /// Begins an episode with the boundary on the given side (the other one at a stored start).
@@ -184,6 +147,7 @@ class TangentBugPlanner final : public LocalPlanner {
 
   TangentBugParams params_;
   PlannerContext context_;
+  StepGuard guard_;
   Mode mode_ = Mode::ToGoal;
   double h_min_ = -1.0;       // least heuristic distance since motion-to-goal began; < 0: none yet
   bool obstacle_on_right_ = true;
