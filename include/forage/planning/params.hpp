@@ -95,6 +95,25 @@ P default_params(std::span<const ParamSpec<P>> table, const Scale& scale) {
   return params;
 }
 
+/// Throws InputError (field "planner.<key>") naming the known keys: key is none of them.
+[[noreturn]] inline void throw_unknown_param(const std::string& key, const std::string& planner,
+                                             const std::string& known) {
+  throw InputError("planner." + key,
+                   "unknown parameter '" + key + "' for planner '" + planner + "' (known: " + known + ")");
+}
+
+/// Throws InputError (field "planner.<key>") unless value is finite and within the range.
+inline void check_param_value(const std::string& key, double value, double lo, double hi, bool lo_open) {
+  const std::string field = "planner." + key;
+  if (!std::isfinite(value)) throw InputError(field, "must be a finite number");
+  const bool low = lo_open ? !(value > lo) : value < lo;
+  if (low || value > hi) {
+    throw InputError(field, "must be " + std::string(lo_open ? "> " : ">= ") + param_number(lo) +
+                                (std::isinf(hi) ? "" : " and <= " + param_number(hi)) + ", got " +
+                                param_number(value));
+  }
+}
+
 template <class P>
 P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table, const Scale& scale = {}) {
   P params = default_params(table, scale);
@@ -104,20 +123,12 @@ P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table, 
     for (const auto& s : table) {
       if (s.key == key) spec = &s;
     }
-    const std::string field = "planner." + key;
     if (spec == nullptr) {
       std::string known;
       for (const auto& s : table) known += (known.empty() ? "" : ", ") + std::string(s.key);
-      throw InputError(field, "unknown parameter '" + key + "' for planner '" + config.name +
-                                  "' (known: " + known + ")");
+      throw_unknown_param(key, config.name, known);
     }
-    if (!std::isfinite(value)) throw InputError(field, "must be a finite number");
-    const bool low = spec->lo_open ? !(value > spec->lo) : value < spec->lo;
-    if (low || value > spec->hi) {
-      throw InputError(field, "must be " + std::string(spec->lo_open ? "> " : ">= ") + param_number(spec->lo) +
-                                  (std::isinf(spec->hi) ? "" : " and <= " + param_number(spec->hi)) + ", got " +
-                                  param_number(value));
-    }
+    check_param_value(key, value, spec->lo, spec->hi, spec->lo_open);
     params.*(spec->member) = value;
   }
   return params;
