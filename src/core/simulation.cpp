@@ -157,7 +157,9 @@ void Simulation::plan(std::size_t i) {
   a.local_minimum = plan.local_minimum;
   a.proposed = std::move(plan.proposed);
   a.mapped = std::move(plan.mapped);
-  a.command = track(a.state, plan.target, plan.max_speed, scenario_.robot, TrackingParams::for_robot(scenario_.robot));
+  a.command = plan.wheel_speeds ? WheelCommand{plan.wheel_speeds->x, plan.wheel_speeds->y}
+                                : track(a.state, plan.target, plan.max_speed, scenario_.robot,
+                                        TrackingParams::for_robot(scenario_.robot));
   double clearance = scenario_.sensor.range;
   for (const SensedObstacle& o : sensed) {
     if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,10 @@ enum class PlanStatus : std::uint8_t {
 struct PlanStep {
   Vec2 target;                     ///< point to drive towards [m]
   double max_speed = 1e9;          ///< forward speed cap for the controller [m/s]
+  /// Wheel speeds to command instead of tracking target: left (x), right (y) [m/s]. The
+  /// robot's acceleration and speed limits still apply. For planners that drive the wheels
+  /// themselves (a Python planner may return wheel speeds); the built-ins leave it empty.
+  std::optional<Vec2> wheel_speeds;
   PlanStatus status = PlanStatus::Moving;
   std::string_view mode = "move";  ///< what the planner is doing, a static string (CSV column)
   bool local_minimum = false;      ///< a local minimum was detected at this step (counted per robot)
