@@ -35,29 +35,18 @@ double cpu_seconds() {
 
 int run(const RunOptions& opt, bool seed_given) {
   const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
-  Scenario scenario = io::parse_scenario(text, opt.scenario);
-  // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
-  std::vector<std::pair<std::string, double>> overrides;
+  io::RunOverrides overrides{.planner = opt.planner};
   for (const std::string& kv : opt.params) {
     try {
       const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
-      overrides.push_back(v.params.at(0));
+      overrides.params.push_back(v.params.at(0));
     } catch (const InputError& e) {
       throw UsageError(std::string("--param: ") + e.what());
     }
   }
-  scenario.planner = apply_planner(scenario.planner, opt.planner, overrides);
-  if (seed_given) scenario.sim.seed = opt.seed;
-  if (!opt.share.empty()) scenario.swarm.share = opt.share == "on";
-  try {
-    validate(scenario);
-  } catch (const InputError& e) {
-    std::string where = e.field() == "planner.name" ? "--planner" : e.field();
-    for (const auto& [key, value] : overrides) {
-      if (e.field() == "planner." + key) where = "--param " + key;
-    }
-    throw io::ScenarioError(opt.scenario, where, 0, 0, e.what());
-  }
+  if (seed_given) overrides.seed = opt.seed;
+  if (!opt.share.empty()) overrides.share = opt.share == "on";
+  const Scenario scenario = io::with_overrides(io::parse_scenario(text, opt.scenario), overrides, opt.scenario);
 
   // The scenario's name chooses only a directory under out/, never a path.
   const std::filesystem::path out = !opt.out_given

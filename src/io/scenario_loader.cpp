@@ -1,5 +1,6 @@
 #include "forage/io/scenario_loader.hpp"
 #include "forage/io/grid_reader.hpp"
+#include "forage/planning/registry.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -615,6 +616,23 @@ std::string read_text_file(const std::filesystem::path& path, std::size_t max_by
     throw ScenarioError(file, "", 0, 0, "too large: more than " + std::to_string(max_bytes) + " bytes");
   }
   return text;
+}
+
+Scenario with_overrides(Scenario scenario, const RunOverrides& o, const std::string& file) {
+  // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
+  scenario.planner = apply_planner(scenario.planner, o.planner, o.params);
+  if (o.seed) scenario.sim.seed = *o.seed;
+  if (o.share) scenario.swarm.share = *o.share;
+  try {
+    validate(scenario);
+  } catch (const InputError& e) {
+    std::string where = e.field() == "planner.name" ? o.planner_label : e.field();
+    for (const auto& [key, value] : o.params) {
+      if (e.field() == "planner." + key) where = o.param_label + key;
+    }
+    throw ScenarioError(file, where, 0, 0, e.what());
+  }
+  return scenario;
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {

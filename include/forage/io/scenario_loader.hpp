@@ -5,9 +5,13 @@
 // (LINE:COLUMN are 1-based and present whenever yaml-cpp gives a position).
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "forage/error.hpp"
 #include "forage/world/scenario.hpp"
@@ -34,6 +38,22 @@ Scenario parse_scenario(std::string_view text, const std::string& file);
 
 /// Reads, parses and validates a scenario file. A missing or unreadable file is a ScenarioError.
 Scenario load_scenario(const std::filesystem::path& path);
+
+/// What a run changes in a loaded scenario: `forage run --planner --param --seed --share`, and
+/// forage.run() in Python.
+struct RunOverrides {
+  std::string planner;  ///< "" = the file's
+  std::vector<std::pair<std::string, double>> params;  ///< over the planner's (apply_planner)
+  std::optional<std::uint64_t> seed;
+  std::optional<bool> share;
+  /// How a message names the planner override, and a parameter override before its key.
+  std::string planner_label = "--planner";
+  std::string param_label = "--param ";
+};
+
+/// scenario with the overrides, validated. A bad value is a ScenarioError naming file and the
+/// key path, or the override's label when an override gave it.
+Scenario with_overrides(Scenario scenario, const RunOverrides& overrides, const std::string& file);
 
 /// The scenario text with the `file` of every grid obstacle replaced by the absolute path the
 /// loader resolved (a double-quoted scalar), the rest byte for byte as given: what a run
