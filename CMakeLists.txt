@@ -70,6 +70,21 @@ if(FORAGE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# --- the forage Python package (python/, docs/python.md), with Debian's pybind11. Debian's
+# /usr/bin/python3 is the interpreter that has numpy, pandas and matplotlib: it is the default
+# unless one is given (-DPYTHON_EXECUTABLE=...).
+if(NOT PYTHON_EXECUTABLE AND NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the forage package")
+endif()
+find_package(pybind11 CONFIG QUIET)
+option(FORAGE_PYTHON "Build the forage Python package (needs pybind11)" ${pybind11_FOUND})
+if(FORAGE_PYTHON)
+  if(NOT pybind11_FOUND)
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  add_subdirectory(python)
+endif()
+
 # --- install / export, so that find_package(forage) works.
 include(CMakePackageConfigHelpers)
 install(TARGETS forage_core forage_io EXPORT forageTargets

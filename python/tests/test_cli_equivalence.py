@@ -1,0 +1,36 @@
+"""A run from Python and `forage run` of the same scenario and seed give the same trajectory."""
+
+import json
+
+import pandas as pd
+import pytest
+
+import forage
+
+
+@pytest.mark.parametrize("scenario,planner,seed", [("swarm-sharing", "swbfo", 3), ("s2-u-shape", "bug2", 1),
+                                                   ("s1-one-moving", "bfo", 7)])
+def test_arrays_equal_the_clis_trajectory_csv(thesis, forage_cli, tmp_path, scenario, planner, seed):
+    path = thesis / f"{scenario}.yaml"
+    out = tmp_path / "run"
+    done = forage_cli("run", path, "--planner", planner, "--seed", seed, "--out", out)
+    assert done.returncode == 0, done.stderr
+    csv_text = (out / "trajectory.csv").read_text()
+    r = forage.run(path, planner=planner, seed=seed)
+
+    # Every value of every array, printed as the CSV prints it (6 decimals), is the CSV's.
+    csv = pd.read_csv(out / "trajectory.csv", dtype=str, keep_default_na=False)
+    for name, a in r.trajectories.items():
+        rows = csv[csv["robot"] == name]
+        assert len(rows) == len(a), name
+        for field in ("t", "x", "y", "yaw", "v_left", "v_right"):
+            assert [f"{v:.6f}" for v in a[field]] == list(rows[field]), (name, field)
+        assert list(a["mode"]) == list(rows["mode"]), name
+    # And the writer's text, from the same trace, is the file byte for byte.
+    assert r.trajectory_csv() == csv_text
+
+    summary = json.loads((out / "summary.json").read_text())
+    summary.pop("cpu_seconds", None)
+    mine = dict(r.summary)
+    mine.pop("cpu_seconds", None)
+    assert mine == summary
