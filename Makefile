@@ -33,9 +33,15 @@ test: build
 
 # Microbenchmarks (Google Benchmark). Results go to build/bench-results.json and the console;
 # docs/PERFORMANCE.md records them with the machine and this command.
+# Then the cost of a planner written in Python (bench/python_planner_bench.py), when the Python
+# package is built: build/bench-python.json.
+PYTHON ?= /usr/bin/python3
 bench: build
 	@$(BUILD)/bench/forage_bench --benchmark_out=$(BUILD)/bench-results.json --benchmark_out_format=json \
 	  $(BENCH_ARGS)
+	@if [ -d $(BUILD)/python/forage ]; then \
+	  PYTHONPATH=$(BUILD)/python $(PYTHON) bench/python_planner_bench.py --out $(BUILD)/bench-python.json; \
+	fi
 
 # Every test under AddressSanitizer and UndefinedBehaviorSanitizer, with assertions on. A
 # sanitizer report fails its test: UBSan does not recover, ASan and LSan stop the process.
