@@ -46,11 +46,12 @@ bench: build
 # Every test under AddressSanitizer and UndefinedBehaviorSanitizer, with assertions on. A
 # sanitizer report fails its test: UBSan does not recover, ASan and LSan stop the process.
 # .ci/lsan.supp says why fontconfig's cache is suppressed. The browser test is left out: it
-# measures a page, not our code, and would only run the instrumented forage slowly.
+# measures a page, not our code, and would only run the instrumented forage slowly. The Python
+# package is left out: an ASan-built extension cannot load into an interpreter built without it.
 SANITIZE_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
 sanitize: setup
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DFORAGE_BUILD_BENCH=OFF >/dev/null
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DFORAGE_BUILD_BENCH=OFF -DFORAGE_PYTHON=OFF >/dev/null
 	@cmake --build build-asan -j $(JOBS) -- --no-print-directory
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \

@@ -18,6 +18,7 @@ not the conversion of the trace into numpy arrays afterwards).
 
 import argparse
 import json
+import threading
 
 import forage
 
@@ -57,6 +58,26 @@ def measure(s, planner, repetitions):
             "us_per_call": 1e6 * best / calls}
 
 
+def measure_pair(s, planner, repetitions):
+    """Two runs at once from two Python threads: the GIL is released by run(), and taken by each
+    call of a Python planner's step(), so C++ planners scale with the cores and Python ones by
+    what their step leaves of the tick outside the GIL."""
+    best = float("inf")
+    calls = 0
+    for _ in range(repetitions):
+        out = [None, None]
+        threads = [threading.Thread(target=lambda k=k: out.__setitem__(k, forage.run(s, planner=planner)))
+                   for k in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        best = min(best, max(r.finished for r in out) - min(r.started for r in out))
+        calls = sum(len(t) - 1 for r in out for t in r.trajectories.values())
+    return {"planner": planner, "calls": calls, "seconds": best, "calls_per_second": calls / best,
+            "us_per_call": 1e6 * best / calls}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--robots", type=int, default=100)
@@ -72,9 +93,13 @@ def main():
         print(f"{r['planner']:>18}: {r['calls']} planner calls in {r['seconds']:.3f} s = "
               f"{r['calls_per_second']:,.0f} steps/s ({r['us_per_call']:.2f} us a step)")
     print(f"python planner overhead over apf: {overhead:.2f} us a call")
+    pairs = [measure_pair(s, p, args.repetitions) for p in ("bench-trivial-py", "apf")]
+    for r in pairs:
+        print(f"{r['planner']:>18}, two runs in two threads: {r['calls_per_second']:,.0f} steps/s together")
     if args.out:
         with open(args.out, "w") as f:
-            json.dump({"robots": args.robots, "results": results, "overhead_us_per_call": overhead}, f, indent=1)
+            json.dump({"robots": args.robots, "results": results, "two_threads": pairs,
+                       "overhead_us_per_call": overhead}, f, indent=1)
 
 
 if __name__ == "__main__":
