@@ -13,47 +13,36 @@ from . import _forage
 _OBSTACLE = dict(facecolor="0.55", edgecolor="0.25", linewidth=0.8)
 
 
-def _wall_patches(wall, patches):
-    # A wall is a thick polyline: a rectangle per segment and a disc at each point (round joints).
-    half = 0.5 * wall.thickness
-    pts = [np.asarray(p, dtype=float) for p in wall.points]
+def _shape_patches(shape, mpatches, style):
+    """The patches of a circle, a polygon or a wall (a thick polyline: a rectangle a segment and
+    a disc at each point, its round joints)."""
+    if isinstance(shape, _forage.Circle):
+        return [mpatches.Circle(shape.center, shape.radius, **style)]
+    if isinstance(shape, _forage.Polygon):
+        return [mpatches.Polygon(np.asarray(shape.points), closed=True, **style)]
+    if not isinstance(shape, _forage.Wall):
+        return []
+    half = 0.5 * shape.thickness
+    pts = np.asarray(shape.points, dtype=float)
+    out = []
     for a, b in zip(pts, pts[1:]):
         d = b - a
         n = np.array([-d[1], d[0]]) / max(np.hypot(*d), 1e-12) * half
-        patches.append(patches.polygon([a + n, b + n, b - n, a - n]))
-    for p in pts:
-        patches.append(patches.circle(p, half))
-
-
-class _Patches(list):
-    def __init__(self, mpatches, **style):
-        super().__init__()
-        self._m, self._style = mpatches, style
-
-    def polygon(self, points):
-        return self._m.Polygon(np.asarray(points), closed=True, **self._style)
-
-    def circle(self, center, radius):
-        return self._m.Circle(tuple(center), radius, **self._style)
+        out.append(mpatches.Polygon([a + n, b + n, b - n, a - n], closed=True, **style))
+    out.extend(mpatches.Circle(tuple(p), half, **style) for p in pts)
+    return out
 
 
 def _draw_obstacles(ax, scenario, mpatches):
     for o in scenario.obstacles:
         moving = o.velocity != (0.0, 0.0)
         style = dict(_OBSTACLE, alpha=0.5 if moving else 1.0, linestyle="--" if moving else "-")
-        patches = _Patches(mpatches, **style)
         s = o.shape
-        if isinstance(s, _forage.Circle):
-            patches.append(patches.circle(s.center, s.radius))
-        elif isinstance(s, _forage.Polygon):
-            patches.append(patches.polygon(s.points))
-        elif isinstance(s, _forage.Wall):
-            _wall_patches(s, patches)
-        elif isinstance(s, _forage.Grid):
+        if isinstance(s, _forage.Grid):
             w, h = s.width * s.resolution, s.height * s.resolution
             ax.imshow(np.ma.masked_equal(s.blocked, 0), origin="lower", cmap="Greys", vmin=0, vmax=1.6,
                       extent=(s.origin[0], s.origin[0] + w, s.origin[1], s.origin[1] + h), interpolation="nearest")
-        for p in patches:
+        for p in _shape_patches(s, mpatches, style):
             ax.add_patch(p)
         if moving:
             c = _centre(s)

@@ -119,3 +119,18 @@ def test_plot_draws_map_paths_and_goal(thesis, tmp_path):
     assert forage.plot(r, ax=axes[0]) is axes[0]
     assert forage.plot(r.scenario, ax=axes[1]) is axes[1]
     plt.close("all")
+
+
+def test_plot_draws_an_occupancy_grid(thesis):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    s = forage.load_scenario(thesis.parent / "maps" / "depot-fleet.yaml")
+    grid = s.obstacles[0].shape
+    assert isinstance(grid, forage.Grid)
+    assert grid.blocked.shape == (grid.height, grid.width) and 0 < grid.blocked.sum() < grid.blocked.size
+    ax = forage.plot(s)
+    (image,) = ax.get_images()
+    assert image.get_array().shape == (grid.height, grid.width)
+    plt.close("all")
