@@ -34,6 +34,18 @@ target_include_directories(forage_core PUBLIC
 target_link_libraries(forage_core PRIVATE $<BUILD_INTERFACE:forage_warnings>)
 set_target_properties(forage_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
+# forage/version.hpp: the git description of the tree, refreshed at every build (cmake/version.cmake)
+# and once now, so that the header exists before the first build. A plugin compiles it in, and the
+# loader compares it with forage's own (planning/plugin.hpp).
+set(FORAGE_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
+set(FORAGE_VERSION_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DOUT=${FORAGE_GENERATED_INCLUDE}/forage/version.hpp -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${FORAGE_VERSION_ARGS})
+add_custom_target(forage_version COMMAND ${CMAKE_COMMAND} ${FORAGE_VERSION_ARGS}
+                  BYPRODUCTS ${FORAGE_GENERATED_INCLUDE}/forage/version.hpp VERBATIM)
+add_dependencies(forage_core forage_version)
+target_include_directories(forage_core PUBLIC $<BUILD_INTERFACE:${FORAGE_GENERATED_INCLUDE}>)
+
 # --- io: YAML scenarios, CSV/JSON writers, cairo figures (SVG and PNG), the viewer. The only
 # target that links third-party libraries.
 find_package(yaml-cpp REQUIRED)
@@ -46,7 +58,7 @@ file(GLOB FORAGE_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp
 add_library(forage_io ${FORAGE_IO_SOURCES})
 add_library(forage::io ALIAS forage_io)
 target_link_libraries(forage_io PUBLIC forage_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                      PkgConfig::CAIRO TBB::tbb $<BUILD_INTERFACE:forage_warnings>)
+                      PkgConfig::CAIRO TBB::tbb ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:forage_warnings>)
 set_target_properties(forage_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 
 if(FORAGE_BUILD_APPS)
@@ -75,8 +87,10 @@ include(CMakePackageConfigHelpers)
 install(TARGETS forage_core forage_io EXPORT forageTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/forage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${FORAGE_GENERATED_INCLUDE}/forage/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forage)
 if(FORAGE_BUILD_APPS)
-  install(TARGETS forage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # Exported as forage::forage, so that a project can run the installed tool (examples/custom_planner).
+  install(TARGETS forage EXPORT forageTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(EXPORT forageTargets NAMESPACE forage:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forage)
 configure_package_config_file(cmake/forageConfig.cmake.in ${PROJECT_BINARY_DIR}/forageConfig.cmake

@@ -67,9 +67,11 @@ struct BenchArgs {
   std::string shard = "0/1";
   std::string out;
   bool quiet = false;
+  std::vector<std::string> plugins;
 };
 
 int bench(const BenchArgs& a) {
+  load_plugins(a.plugins);
   io::BenchOptions options;
   options.scenarios = io::expand_scenario_paths(a.scenarios);
   if (!a.scen.empty()) {
@@ -117,6 +119,7 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");
   cmd->add_option("--out", a->out, "Output directory; an existing one is resumed")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  add_plugin_option(cmd, a->plugins);
   return [cmd, a]() { return *cmd ? bench(*a) : -1; };
 }
 

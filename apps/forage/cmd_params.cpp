@@ -20,6 +20,7 @@ namespace {
 struct ParamsOptions {
   std::string planner;
   std::string scenario;
+  std::vector<std::string> plugins;
 };
 
 std::string range_text(const ParamInfo& p) {
@@ -29,6 +30,7 @@ std::string range_text(const ParamInfo& p) {
 }
 
 int params(const ParamsOptions& opt) {
+  load_plugins(opt.plugins);
   Scale scale;
   PlannerConfig file;
   std::optional<Scenario> scenario;
@@ -81,6 +83,7 @@ Action add_params_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("params", "List planner parameters: unit, range and the default for a robot");
   cmd->add_option("planner", opt->planner, "Planner (default: every planner)");
   cmd->add_option("--scenario", opt->scenario, "Resolve the defaults for this scenario's robot and sensor");
+  add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() { return *cmd ? params(*opt) : -1; };
 }
 

@@ -24,6 +24,7 @@ struct RunOptions {
   std::string out;
   std::string share;
   std::vector<std::string> params;  // KEY=VALUE
+  std::vector<std::string> plugins;
 };
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -34,6 +35,7 @@ double cpu_seconds() {
 }
 
 int run(const RunOptions& opt, bool seed_given) {
+  load_plugins(opt.plugins);
   const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
   Scenario scenario = io::parse_scenario(text, opt.scenario);
   // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
@@ -94,6 +96,7 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
   cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));
+  add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

@@ -13,8 +13,11 @@ Action add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("validate", "Check scenario files without running them");
   cmd->add_option("files", *files, "Scenario files")->required();
-  return [cmd, files]() {
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  add_plugin_option(cmd, *plugins);
+  return [cmd, files, plugins]() {
     if (!*cmd) return -1;
+    load_plugins(*plugins);
     int status = kExitOk;
     for (const std::string& f : *files) {
       try {

@@ -9,6 +9,9 @@
 #include <functional>
 #include <string>
 #include <system_error>
+#include <vector>
+
+#include "forage/io/plugin_loader.hpp"
 
 namespace forage::cli {
 
@@ -34,6 +37,15 @@ inline CLI::Validator seed_validator() {
         return {};
       },
       "UINT64");
+}
+
+/// `--plugin FILE`, repeatable: planner plugins to load before the command runs.
+inline void add_plugin_option(CLI::App* cmd, std::vector<std::string>& plugins) {
+  cmd->add_option("--plugin", plugins, "A planner plugin (.so) to load first (repeatable; docs/plugins.md)");
+}
+
+inline void load_plugins(const std::vector<std::string>& plugins) {
+  for (const std::string& p : plugins) io::load_plugin(p);
 }
 
 using Action = std::function<int()>;

@@ -1,6 +1,7 @@
 // Every planner on every thesis scenario over several seeds, against a table of expected
 // outcomes (OMPL's 2-D planner tests). A known trap is expected to end `stuck` for a planner
-// that cannot escape it. Every trajectory must also be physically valid.
+// that cannot escape it. Every trajectory must also be physically valid. Then the installed
+// conformance suite on every built-in planner.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 
 #include "forage/metrics/metrics.hpp"
 #include "forage/planning/registry.hpp"
+#include "forage/testing/conformance.hpp"
 #include "test_support.hpp"
 
 namespace forage {
@@ -71,12 +73,8 @@ TEST_P(Conformance, OutcomeAndPhysicalValidity) {
     const Scenario s = test::with_planner(io::load_scenario(scenario_file), planner, seed);
     Simulation sim(s);
     const Trace& trace = sim.run();
-    for (const Violation& v : check_physical_validity(s, sim.world(), trace)) {
-      ADD_FAILURE() << s.name << " " << planner << " seed " << seed << ": " << v.robot << " at t=" << v.t << ": "
-                    << v.what;
-    }
+    conformance::expect_physically_valid(s, sim.world(), trace);
     for (const RobotTrace& r : trace.robots) {
-      EXPECT_NE(r.status, RobotStatus::Collided) << s.name << " " << planner << " seed " << seed << " " << r.name;
       for (const Expectation& e : kExpected) {
         if (e.scenario != s.name || e.planner != planner) continue;
         EXPECT_EQ(to_string(r.status), to_string(e.outcome)) << s.name << " " << planner << " seed " << seed;
@@ -106,6 +104,9 @@ INSTANTIATE_TEST_SUITE_P(ThesisScenarios, Conformance, ::testing::ValuesIn(all_c
                            }
                            return n;
                          });
+
+// The installed suite (forage/testing/conformance.hpp), which out-of-tree planners run too.
+FORAGE_PLANNER_CONFORMANCE(Installed, "apf", "bfo", "swbfo", "bug2", "tangentbug", "swbfo[memory=0]");
 
 }  // namespace
 }  // namespace forage
