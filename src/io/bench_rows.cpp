@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "forage/io/bench.hpp"
+#include "forage/io/csv.hpp"
 #include "forage/io/scenario_loader.hpp"
 
 namespace forage::io {
@@ -20,18 +21,7 @@ namespace {
 constexpr std::size_t kColumns = 17;
 constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score and scen_optimal_length
 
-void put_text(std::string& out, const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) {
-    out += s;
-    return;
-  }
-  out += '"';
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
+void put_text(std::string& out, const std::string& s) { append_csv_field(out, s); }
 
 void put_real(std::string& out, double v) { fmt::format_to(std::back_inserter(out), "{:.6f}", v); }
 
@@ -74,51 +64,6 @@ bool parse_number(std::string_view s, T& out) {
   return result.ec == std::errc() && result.ptr == s.data() + s.size();
 }
 
-// One CSV record starting at pos: its fields and where it ends (just past its '\n'), or none
-// when the text ends first (a torn line).
-struct Record {
-  std::vector<std::string> fields;
-  std::size_t end = 0;
-  bool complete = false;
-};
-
-Record next_record(std::string_view text, std::size_t pos) {
-  Record r;
-  std::string field;
-  bool quoted = false;
-  std::size_t i = pos;
-  while (i < text.size()) {
-    const char c = text[i++];
-    if (quoted) {
-      if (c == '"') {
-        if (i < text.size() && text[i] == '"') {
-          field += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        field += c;
-      }
-    } else if (c == '"' && field.empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      r.fields.push_back(std::move(field));
-      field.clear();
-    } else if (c == '\n') {
-      if (!field.empty() && field.back() == '\r') field.pop_back();
-      r.fields.push_back(std::move(field));
-      r.end = i;
-      r.complete = true;
-      return r;
-    } else {
-      field += c;
-    }
-  }
-  r.end = i;
-  return r;
-}
-
 }  // namespace
 
 std::string format_row(const BenchRow& r) {
@@ -139,36 +84,33 @@ std::string row_result(const BenchRow& r) {
 RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   RunsFile out;
   if (text.empty()) return out;
-  Record header = next_record(text, 0);
-  if (!header.complete) {
+  CsvReader reader(text);
+  std::vector<std::string> f;
+  reader.next(f);
+  if (!reader.complete()) {
     out.torn = true;  // killed while writing the header: as good as empty
     return out;
   }
   std::string joined;
-  for (std::size_t k = 0; k < header.fields.size(); ++k) joined += (k ? "," : "") + header.fields[k];
+  for (std::size_t k = 0; k < f.size(); ++k) joined += (k ? "," : "") + f[k];
   const bool v1 = joined == kRunsHeaderV1;
   const std::size_t columns = v1 ? kColumnsV1 : kColumns;
   if (joined != kRunsHeader && !v1) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
-  out.header_end = header.end;
+  out.header_end = reader.end();
   out.old_header = v1;
-  std::size_t pos = header.end;
-  int line = 1;
   std::unordered_map<std::string, int> first_line;
-  while (pos < text.size()) {
-    ++line;
-    Record rec = next_record(text, pos);
-    if (!rec.complete) {
+  while (reader.next(f)) {
+    const int line = static_cast<int>(reader.line());
+    if (!reader.complete()) {
       out.torn = true;
       break;
     }
-    pos = rec.end;
     const auto bad = [&](const std::string& what) { throw ScenarioError(file, "", line, 0, what); };
-    if (rec.fields.size() != columns) {
-      bad("a row needs " + std::to_string(columns) + " fields, got " + std::to_string(rec.fields.size()));
+    if (f.size() != columns) {
+      bad("a row needs " + std::to_string(columns) + " fields, got " + std::to_string(f.size()));
     }
-    const auto& f = rec.fields;
     BenchRow r;
     r.scenario = f[0];
     r.planner = f[1];
@@ -209,7 +151,7 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
           f[2] + ", robot " + r.robot.substr(0, 60) + " is also at line " + std::to_string(it->second));
     }
     out.rows.push_back(std::move(r));
-    out.ends.push_back(rec.end);
+    out.ends.push_back(reader.end());
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "forage/io/run_reader.hpp"
+#include "forage/io/csv.hpp"
 
 #include <fmt/format.h>
 
@@ -132,40 +133,25 @@ void parse_trajectory_csv(std::string_view text, const std::string& file, RunRec
   std::unordered_map<std::string_view, std::size_t> index;
   for (std::size_t i = 0; i < run.trace.robots.size(); ++i) index.emplace(run.trace.robots[i].name, i);
 
-  std::vector<std::string_view> fields;
-  auto split = [&](std::string_view line) {
-    fields.clear();
-    std::size_t from = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', from);
-      fields.push_back(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from));
-      if (comma == std::string_view::npos) break;
-      from = comma + 1;
-    }
-  };
-  int line_no = 0;
-  std::size_t pos = 0;
+  std::vector<std::string> fields;
+  CsvReader reader(text);
   bool header = true;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    split(line);
+  while (reader.next(fields)) {
+    const int line_no = static_cast<int>(reader.line());
     if (header) {
       header = false;
       for (std::size_t c = 0; c < kColumns.size(); ++c) {
         if (c >= fields.size() || fields[c] != kColumns[c]) {
+          std::string got;
+          for (const std::string& f : fields) got += (got.empty() ? "" : ",") + csv_field(f);
           throw ScenarioError(file, "", line_no, 0,
                               fmt::format("header must begin robot,t,x,y,yaw,v_left,v_right,mode; got '{}'",
-                                          line.substr(0, 80)));
+                                          got.substr(0, 80)));
         }
       }
       continue;
     }
-    if (line.empty()) continue;
+    if (fields.size() == 1 && fields[0].empty()) continue;  // a blank line
     if (fields.size() < kColumns.size()) {
       throw ScenarioError(file, "", line_no, 0,
                           fmt::format("expected {} fields, got {}", kColumns.size(), fields.size()));

@@ -19,6 +19,7 @@
 #include <cerrno>
 
 #include "forage/error.hpp"
+#include "forage/io/csv.hpp"
 #include "forage/io/figures.hpp"
 #include "forage/io/viewer.hpp"
 
@@ -28,13 +29,17 @@ void write_trajectory_csv(std::ostream& out, const Trace& trace) {
   out << "robot,t,x,y,yaw,v_left,v_right,mode\n";
   std::size_t ticks = 0;
   for (const RobotTrace& r : trace.robots) ticks = std::max(ticks, r.samples.size());
+  std::vector<std::string> names;  // as CSV fields: a robot named "r,1" is quoted
+  for (const RobotTrace& r : trace.robots) names.push_back(csv_field(r.name));
   fmt::memory_buffer buf;
   for (std::size_t k = 0; k < ticks; ++k) {
-    for (const RobotTrace& r : trace.robots) {
+    for (std::size_t i = 0; i < trace.robots.size(); ++i) {
+      const RobotTrace& r = trace.robots[i];
       if (k >= r.samples.size()) continue;
       const Sample& s = r.samples[k];
-      fmt::format_to(std::back_inserter(buf), "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", r.name, s.t,
-                     s.pose.position.x, s.pose.position.y, s.pose.yaw, s.v_left, s.v_right, s.mode);
+      // A mode is a planner's static string: a plugin's might hold a comma too.
+      fmt::format_to(std::back_inserter(buf), "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", names[i], s.t,
+                     s.pose.position.x, s.pose.position.y, s.pose.yaw, s.v_left, s.v_right, csv_field(s.mode));
     }
     if (buf.size() > (1u << 16)) {
       out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
