@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/planning/registry.hpp"
@@ -17,32 +18,6 @@
 namespace forage::cli {
 
 namespace {
-
-/// This process's command line, shell-quoted where needed, for the report: read back from
-/// /proc so that the commands need no access to main's argv.
-std::string command_line() {
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::string out;
-  std::size_t pos = 0;
-  while (pos < raw.size()) {
-    const std::size_t end = std::min(raw.find('\0', pos), raw.size());
-    const std::string arg = raw.substr(pos, end - pos);
-    pos = end + 1;
-    const bool plain =
-        !arg.empty() && arg.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
-                                              "_./:=,+-@%") == std::string::npos;
-    if (!out.empty()) out += ' ';
-    if (plain) {
-      out += arg;
-    } else {
-      out += '\'';
-      for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      out += '\'';
-    }
-  }
-  return out;
-}
 
 /// Bad values of our own flags are usage errors (exit 2); scenario errors keep their own form.
 template <class F>
@@ -93,7 +68,7 @@ int bench(const BenchArgs& a) {
   options.out = a.out;
   io::require_writable_directory(options.out);
   options.quiet = a.quiet;
-  options.provenance = {command_line(), io::machine_description()};
+  options.provenance = {.command = io::command_line(), .machine = io::machine_description()};
   const io::BenchSummary s = as_usage([&] { return io::run_bench(options); });
   fmt::print("bench: {} runs in {:.1f} s ({} of {} already recorded); {} rows -> {}\n", s.ran, s.seconds, s.recorded,
              s.combinations, s.rows, (options.out / "report.md").string());
@@ -134,7 +109,7 @@ Action add_bench_merge_command(CLI::App& app) {
     const std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
     io::require_writable_directory(*out);
     const std::size_t rows = as_usage([&] {
-      return io::merge_bench(paths, *out, {command_line(), io::machine_description()});
+      return io::merge_bench(paths, *out, {.command = io::command_line(), .machine = io::machine_description()});
     });
     fmt::print("bench-merge: {} rows from {} directories -> {}\n", rows, paths.size(),
                (std::filesystem::path(*out) / "report.md").string());

@@ -18,9 +18,11 @@ struct PlotOptions {
   std::string dir;
   std::string only;
   int width = io::FigureOptions{}.width;
+  std::vector<std::string> plugins;  // a run of a plugin's planner names it in scenario.yaml
 };
 
 int plot(const PlotOptions& opt) {
+  load_plugins(opt.plugins);
   const io::RunRecord run = io::read_run_directory(opt.dir);
   std::vector<io::Figure> figures(io::kAllFigures.begin(), io::kAllFigures.end());
   if (!opt.only.empty()) figures = {*io::figure_from_string(opt.only)};
@@ -41,6 +43,7 @@ Action add_plot_command(CLI::App& app) {
   cmd->add_option("--only", opt->only, "Only this figure: map|heading|distance")
       ->check(CLI::IsMember({"map", "heading", "distance"}));
   cmd->add_option("--width", opt->width, "Image width [px], 400 to 8000 (default 1200)")->check(CLI::Range(400, 8000));
+  add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() { return *cmd ? plot(*opt) : -1; };
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/metrics/metrics.hpp"
@@ -71,7 +72,8 @@ int run(const RunOptions& opt, bool seed_given) {
   Simulation sim(scenario);
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
-  io::write_run_directory(run_dir, text, scenario, trace, summary);
+  io::write_run_directory(run_dir, text, scenario, trace, summary,
+                          {.command = io::command_line(), .machine = io::machine_description()});
 
   std::string outcome;
   for (const auto& r : summary.robots) {

@@ -151,7 +151,12 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
       try {
         validate(t);
       } catch (const InputError& e) {
-        throw ScenarioError(file.string(), e.field() == "planner.name" ? "--planners" : e.field(), 0, 0, e.what());
+        // A variant's own key is the flag's fault, not the file's.
+        std::string where = e.field() == "planner.name" ? "--planners" : e.field();
+        for (const auto& kv : v.params) {
+          if (e.field() == "planner." + kv.first) where = "--planners " + planner;
+        }
+        throw ScenarioError(file.string(), where, 0, 0, e.what());
       }
     }
     out.push_back({file, std::move(s), {}});
@@ -182,6 +187,7 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(s, trace, 0.0);
   const double cpu = thread_cpu_seconds() - cpu0;
+  const std::string hash = planner_params_hash(s.planner, scale_of(s));
   std::vector<BenchRow> rows;
   for (std::size_t i = 0; i < summary.robots.size(); ++i) {
     const RobotSummary& r = summary.robots[i];
@@ -199,7 +205,8 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
                  .min_clearance = r.min_clearance,
                  .steps = trace.robots[i].steps,
                  .cpu_seconds = cpu,
-                 .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt};
+                 .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt,
+                 .params_hash = hash};
     if (optimal[i] && *optimal[i] > 0.0) {
       // BARN's optimal time and score (the challenge's run.py, 2022-2023 rule).
       const double t_opt = *optimal[i] / s.robot.max_wheel_speed;

@@ -110,23 +110,6 @@ std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite
   return out;
 }
 
-std::string machine_description() {
-  char host[256] = {};
-  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
-  std::string cpu;
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(" \t", colon + 1));
-      break;
-    }
-  }
-  const unsigned cores = std::thread::hardware_concurrency();
-  return fmt::format("{}, {} cores, {}", host[0] != '\0' ? host : "unknown host", cores,
-                     cpu.empty() ? "unknown CPU" : cpu);
-}
-
 namespace {
 
 std::string md_cell(std::string s) {
@@ -177,6 +160,7 @@ std::string bench_report(std::span<const BenchRow> rows, const Provenance& prove
   std::string out = "# Bench report\n\n";
   out += fmt::format("- Command: `{}`\n", provenance.command);
   out += fmt::format("- Machine: {}\n", provenance.machine);
+  out += fmt::format("- forage: {}\n", provenance.version);
   const auto count = [](std::size_t n, const char* one) { return fmt::format("{} {}{}", n, one, n == 1 ? "" : "s"); };
   out += fmt::format("- From runs.csv: {} in {}; {} x {}; seeds {}\n\n", count(rows.size(), "robot"),
                      count(runs.size(), "run"), count(scenarios.size(), "scenario"), count(planners.size(), "planner"),

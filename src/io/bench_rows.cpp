@@ -18,8 +18,9 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 17;
-constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score and scen_optimal_length
+constexpr std::size_t kColumns = 18;
+constexpr std::size_t kColumnsV2 = 17;  // without params_hash
+constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score, scen_optimal_length and params_hash
 
 void put_text(std::string& out, const std::string& s) { append_csv_field(out, s); }
 
@@ -71,6 +72,8 @@ std::string format_row(const BenchRow& r) {
   put_real(out, r.cpu_seconds);
   out += ',';
   put_optional(out, r.scen_optimal_length);
+  out += ',';
+  put_text(out, r.params_hash);
   out += '\n';
   return out;
 }
@@ -94,12 +97,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   std::string joined;
   for (std::size_t k = 0; k < f.size(); ++k) joined += (k ? "," : "") + f[k];
   const bool v1 = joined == kRunsHeaderV1;
-  const std::size_t columns = v1 ? kColumnsV1 : kColumns;
-  if (joined != kRunsHeader && !v1) {
+  const bool v2 = joined == kRunsHeaderV2;
+  const std::size_t columns = v1 ? kColumnsV1 : v2 ? kColumnsV2 : kColumns;
+  if (joined != kRunsHeader && !v1 && !v2) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
   out.header_end = reader.end();
-  out.old_header = v1;
+  out.old_header = v1 || v2;
   std::unordered_map<std::string, int> first_line;
   while (reader.next(f)) {
     const int line = static_cast<int>(reader.line());
@@ -144,6 +148,7 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     if (!parse_number(f[12 + o], r.steps)) bad("steps: not a count: '" + f[12 + o] + "'");
     real(13 + o, "cpu_seconds", r.cpu_seconds);
     if (!v1) optional_real(16, "scen_optimal_length", r.scen_optimal_length);
+    if (!v1 && !v2) r.params_hash = f[17];
     // A run's robot once: a repeated row would count twice in every rate and interval.
     std::string key = r.scenario + '\0' + r.planner + '\0' + f[2] + '\0' + r.robot;
     if (const auto [it, fresh] = first_line.try_emplace(std::move(key), line); !fresh) {

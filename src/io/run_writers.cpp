@@ -20,6 +20,8 @@
 
 #include "forage/error.hpp"
 #include "forage/io/csv.hpp"
+#include "forage/io/scenario_writer.hpp"
+#include "forage/planning/registry.hpp"
 #include "forage/io/figures.hpp"
 #include "forage/io/viewer.hpp"
 
@@ -56,12 +58,20 @@ double round6(double v) { return std::round(v * 1e6) / 1e6; }
 
 }  // namespace
 
-void write_summary_json(std::ostream& out, const RunSummary& summary) {
+void write_summary_json(std::ostream& out, const RunSummary& summary, const Scenario& scenario,
+                        const Provenance& provenance) {
   nlohmann::ordered_json j;
   j["scenario"] = summary.scenario;
   j["planner"] = summary.planner;
   j["seed"] = summary.seed;
   j["dt"] = summary.dt;
+  j["forage_version"] = provenance.version;
+  j["command"] = provenance.command;
+  // Exact, not rounded: they are inputs, and read back they must give the same run.
+  auto& params = j["planner_params"] = nlohmann::ordered_json::object();
+  for (const ParamInfo& p : planner_params(scenario.planner, scale_of(scenario))) params[p.key] = p.value;
+  j["planner_params_hash"] = planner_params_hash(scenario.planner, scale_of(scenario));
+  j["sensor"] = {{"model", "disc"}, {"range", scenario.sensor.range}};
   auto& robots = j["robots"] = nlohmann::ordered_json::array();
   for (const RobotSummary& r : summary.robots) {
     robots.push_back({{"name", r.name},
@@ -128,9 +138,9 @@ bool is_stale(const std::string& file, std::string_view marker) {
 // What forage run writes into a run directory: only a directory holding nothing else (or
 // stale temporaries of these) may be replaced by a new run.
 bool is_run_file(const std::string& file) {
-  static const std::string kFiles[] = {"trajectory.csv", "summary.json", "scenario.yaml", "viewer.html",
-                                       "map.svg",        "map.png",      "heading.svg",   "heading.png",
-                                       "distance.svg",   "distance.png"};
+  static const std::string kFiles[] = {"trajectory.csv", "summary.json", "scenario.yaml", "scenario.given.yaml",
+                                       "viewer.html",    "map.svg",      "map.png",       "heading.svg",
+                                       "heading.png",    "distance.svg", "distance.png"};
   for (const std::string& f : kFiles) {
     if (file == f || file.starts_with(f + ".tmp.")) return true;
   }
@@ -282,7 +292,7 @@ void RunDirectory::commit() {
 }
 
 void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary) {
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance) {
   const fs::path& dir = run.staging();
   auto write = [&](const char* name, auto&& writer) {
     std::ostringstream s;
@@ -292,16 +302,17 @@ void write_run_directory(RunDirectory& run, std::string_view scenario_text, cons
   write("trajectory.csv", [&](std::ostream& s) { write_trajectory_csv(s, trace); });
   write_figures(dir, kAllFigures, scenario, trace);
   write("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); });
-  write_file_atomic(dir / "scenario.yaml", with_absolute_grid_paths(scenario_text, scenario));
+  write_file_atomic(dir / "scenario.yaml", scenario_yaml(resolved_scenario(scenario)));
+  write_file_atomic(dir / "scenario.given.yaml", with_absolute_grid_paths(scenario_text, scenario));
   // Last, though the directory appears whole: a summary.json present still means complete.
-  write("summary.json", [&](std::ostream& s) { write_summary_json(s, summary); });
+  write("summary.json", [&](std::ostream& s) { write_summary_json(s, summary, scenario, provenance); });
   run.commit();
 }
 
 void write_run_directory(const fs::path& dir, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary) {
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance) {
   RunDirectory run(dir);
-  write_run_directory(run, scenario_text, scenario, trace, summary);
+  write_run_directory(run, scenario_text, scenario, trace, summary, provenance);
 }
 
 }  // namespace forage::io

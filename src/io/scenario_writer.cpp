@@ -1,5 +1,7 @@
 #include "forage/io/scenario_writer.hpp"
 
+#include "forage/planning/registry.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -181,5 +183,17 @@ std::string scenario_yaml(const Scenario& s) {
 }
 
 void write_scenario_yaml(std::ostream& out, const Scenario& scenario) { out << scenario_yaml(scenario); }
+
+Scenario resolved_scenario(const Scenario& scenario) {
+  Scenario s = scenario;
+  s.planner.params.clear();
+  for (const ParamInfo& p : planner_params(scenario.planner, scale_of(scenario))) s.planner.params.emplace_back(p.key, p.value);
+  s.sim.goal_tolerance = scenario.goal_tolerance();
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    s.robots[i].yaw = scenario.yaw_of(i);
+    s.robots[i].goal = scenario.goal_of(i);
+  }
+  return s;
+}
 
 }  // namespace forage::io

@@ -100,8 +100,9 @@ BenchRow row(std::string scenario, std::string planner, std::uint64_t seed, std:
 TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   BenchRow r = row("odd, \"name\"", "apf", 3, "r1", "stuck", 12.5);
   r.optimal_length.reset();
+  r.params_hash = "00ff00ff00ff00ff";
   const std::string line = format_row(r);
-  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,\n");
+  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,,00ff00ff00ff00ff\n");
   const RunsFile f = parse_runs_csv(std::string(kRunsHeader) + "\n" + line, "runs.csv");
   ASSERT_EQ(f.rows.size(), 1u);
   EXPECT_FALSE(f.torn);
@@ -110,7 +111,7 @@ TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   EXPECT_EQ(row_result(f.rows[0]), "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,");
   // A MovingAI task's own optimal length is the last column, and part of the result.
   r.scen_optimal_length = 31.3137085;
-  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 19), "0.250000,31.313709\n");
+  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 36), "0.250000,31.313709,00ff00ff00ff00ff\n");
   EXPECT_NE(row_result(r), row_result(f.rows[0]));
   // A runs.csv written before time_ratio, score and that column still reads, those blank.
   const std::string old = "s,apf,1,r1,stuck,1.000000,1.000000,,,0,0,0.000000,1,0.100000\n";
@@ -118,6 +119,13 @@ TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   ASSERT_EQ(v1.rows.size(), 1u);
   EXPECT_TRUE(v1.old_header);
   EXPECT_FALSE(v1.rows[0].scen_optimal_length);
+  // One written before params_hash reads too, the hash blank; its result is the same row's.
+  std::string v2_line = line.substr(0, line.rfind(','));
+  const RunsFile v2 = parse_runs_csv(std::string(kRunsHeaderV2) + "\n" + v2_line + "\n", "runs.csv");
+  ASSERT_EQ(v2.rows.size(), 1u);
+  EXPECT_TRUE(v2.old_header);
+  EXPECT_EQ(v2.rows[0].params_hash, "");
+  EXPECT_EQ(row_result(v2.rows[0]), row_result(f.rows[0]));
 }
 
 TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
@@ -133,7 +141,7 @@ TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
   EXPECT_TRUE(parse_runs_csv(header.substr(0, 10), "runs.csv").torn);
   EXPECT_THROW(parse_runs_csv("a,b\n", "runs.csv"), ScenarioError);
   try {
-    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,\n", "out/runs.csv");
+    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,,\n", "out/runs.csv");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "out/runs.csv:3: seed: not a non-negative integer: 'x'");

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "forage/io/bench.hpp"
+#include "forage/io/provenance.hpp"
+#include "forage/planning/registry.hpp"
 #include "test_support.hpp"
 
 namespace forage {
@@ -27,10 +31,10 @@ TEST(Cli, RunWritesEveryFileOfARun) {
   const auto r = test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --planner apf --out " +
                                    out.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* f : {"trajectory.csv", "summary.json", "map.svg", "scenario.yaml"}) {
+  for (const char* f : {"trajectory.csv", "summary.json", "map.svg", "scenario.yaml", "scenario.given.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   }
-  EXPECT_EQ(slurp(out / "scenario.yaml"), slurp(thesis_file("s1-one-static")));
+  EXPECT_EQ(slurp(out / "scenario.given.yaml"), slurp(thesis_file("s1-one-static")));
   const std::string csv = slurp(out / "trajectory.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "robot,t,x,y,yaw,v_left,v_right,mode");
   EXPECT_EQ(slurp(out / "map.svg").rfind("<?xml", 0), 0u);
@@ -38,6 +42,51 @@ TEST(Cli, RunWritesEveryFileOfARun) {
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
   }
+}
+
+// Provenance: scenario.yaml is the scenario as run (the flags applied, every derived default
+// written out) and runs again to the same trajectory; the file as given sits beside it;
+// summary.json names forage's version, the command and the resolved parameters, whose hash
+// runs.csv repeats.
+TEST(Cli, RunRecordsWhatRanAndWhereItCameFrom) {
+  const auto dir = test::temp_dir("provenance");
+  const auto r = test::run_command(kForage + " run " + thesis_file("s1-three") +
+                                   " --planner bfo --param step=0.3 --seed 4 --out " + (dir / "a").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(dir / "a" / "scenario.given.yaml"), slurp(thesis_file("s1-three")));
+  const Scenario as_run = io::load_scenario(dir / "a" / "scenario.yaml");
+  EXPECT_EQ(as_run.planner.name, "bfo");
+  EXPECT_EQ(as_run.sim.seed, 4u);
+  ASSERT_TRUE(as_run.sim.goal_tolerance);
+  EXPECT_EQ(*as_run.sim.goal_tolerance, 2.0);  // 4·radius, written out
+  const auto summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
+  EXPECT_EQ(summary["forage_version"].get<std::string>(), io::forage_version());
+  EXPECT_NE(summary["forage_version"].get<std::string>().find("0.1.0"), std::string::npos);
+  EXPECT_NE(summary["command"].get<std::string>().find("--planner bfo --param step=0.3 --seed 4"), std::string::npos);
+  EXPECT_EQ(summary["sensor"]["range"].get<double>(), 15.0);
+  // Every parameter of bfo, the one given and the defaults, in scenario.yaml and summary.json.
+  const std::vector<ParamInfo> params = planner_params(as_run.planner, scale_of(as_run));
+  ASSERT_EQ(as_run.planner.params.size(), params.size());
+  ASSERT_EQ(summary["planner_params"].size(), params.size());
+  for (const ParamInfo& p : params) EXPECT_EQ(summary["planner_params"][p.key].get<double>(), p.value) << p.key;
+  EXPECT_EQ(summary["planner_params"]["step"].get<double>(), 0.3);
+  ASSERT_EQ(test::run_command(kForage + " run " + (dir / "a" / "scenario.yaml").string() + " --out " +
+                              (dir / "b").string()).status, 0);
+  EXPECT_TRUE(slurp(dir / "a" / "trajectory.csv") == slurp(dir / "b" / "trajectory.csv"));
+  const std::string hash = summary["planner_params_hash"].get<std::string>();
+  EXPECT_EQ(hash.size(), 16u);
+  // The bench's hash of the same parameters is the run's; a default given explicitly changes
+  // nothing, another value changes it.
+  const auto b = test::run_command(kForage + " bench --scenarios " + thesis_file("s1-three") +
+                                   " --planners 'bfo[step=0.3],bfo[step=0.3,margin=0.2],bfo' --seeds 1 --quiet --out " +
+                                   (dir / "bench").string());
+  ASSERT_EQ(b.status, 0) << b.out;
+  const io::RunsFile runs = io::read_runs_csv(dir / "bench" / "runs.csv");
+  std::map<std::string, std::string> hashes;
+  for (const auto& row : runs.rows) hashes[row.planner] = row.params_hash;
+  EXPECT_EQ(hashes["bfo[step=0.3]"], hash);
+  EXPECT_EQ(hashes["bfo[step=0.3,margin=0.2]"], hash);
+  EXPECT_NE(hashes["bfo"], hash);
 }
 
 TEST(Cli, SummaryAgreesWithTheTrajectory) {

@@ -55,10 +55,13 @@ TEST(GridCli, RunPlotAndDeterminism) {
   for (const char* f : {"trajectory.csv", "map.svg", "map.png", "viewer.html"}) {
     EXPECT_TRUE(slurp(dir / "a" / f) == slurp(dir / "b" / f)) << f << " differs between two runs";
   }
-  // The run directory keeps the scenario but for the map's path, made absolute.
-  const std::string kept = slurp(dir / "a" / "scenario.yaml");
+  // The run directory keeps the scenario as given but for the map's path, made absolute; the
+  // scenario as run names the map by its absolute path too.
+  const std::string kept = slurp(dir / "a" / "scenario.given.yaml");
   EXPECT_NE(kept.find("file: \"" + (dir / "world" / "maps" / "wall.map").string() + "\""), std::string::npos) << kept;
   EXPECT_NE(kept.find("resolution: 2}"), std::string::npos) << kept;
+  const std::string as_run = slurp(dir / "a" / "scenario.yaml");
+  EXPECT_NE(as_run.find((dir / "world" / "maps" / "wall.map").string()), std::string::npos) << as_run;
   // The viewer carries the grid inline.
   EXPECT_NE(slurp(dir / "a" / "viewer.html").find("\"type\":\"grid\""), std::string::npos);
   EXPECT_NE(slurp(dir / "a" / "viewer.html").find("data:image/png;base64,iVBOR"), std::string::npos);

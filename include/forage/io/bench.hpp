@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "forage/io/provenance.hpp"
 #include "forage/world/scenario.hpp"
 
 namespace forage::io {
@@ -47,9 +48,17 @@ struct BenchRow {
   std::uint64_t steps = 0;               ///< ticks the robot was active
   double cpu_seconds = 0.0;              ///< thread CPU time of the whole run, on every robot's row [s]
   std::optional<double> scen_optimal_length;  ///< [m]; a MovingAI task's own octile length (--scen), else none
+  /// planner_params_hash() of the run's planner: which parameters the label stood for ("" in
+  /// rows read from a runs.csv written before the column).
+  std::string params_hash;
 };
 
 inline constexpr std::string_view kRunsHeader =
+    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
+    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length,params_hash";
+/// The header of a runs.csv written before params_hash: still read (the column blank), and
+/// rewritten with the new header before a bench appends to it, as are the older ones.
+inline constexpr std::string_view kRunsHeaderV2 =
     "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
     "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length";
 /// The header of a runs.csv written before time_ratio, score and scen_optimal_length: still
@@ -62,7 +71,8 @@ inline constexpr std::string_view kRunsHeaderV1 =
 /// (RFC 4180) only when they hold a comma, a quote or a line break.
 std::string format_row(const BenchRow& row);
 
-/// The row with cpu_seconds left out: what two runs of the same combination must agree on.
+/// The row with cpu_seconds and params_hash left out: what two runs of the same combination
+/// must agree on (a shard written before params_hash merges with one written after).
 std::string row_result(const BenchRow& row);
 
 /// The contents of a runs.csv.
@@ -71,7 +81,7 @@ struct RunsFile {
   std::vector<std::size_t> ends;  ///< byte offset just past each row's line
   std::size_t header_end = 0;     ///< byte offset just past the header line; 0 = empty file
   bool torn = false;              ///< the text ends with an unterminated line, left out of rows
-  bool old_header = false;        ///< written with kRunsHeaderV1
+  bool old_header = false;        ///< written with kRunsHeaderV1 or kRunsHeaderV2
 };
 
 /// Parses runs.csv text. Throws ScenarioError (file, line) for a wrong header or a bad row
@@ -126,15 +136,6 @@ std::string suite_of(const std::string& scenario);
 /// scenarios whose suite holds more than one scenario in rows are pooled into one cell per
 /// suite x planner (200 generated mazes, say, are one row of the report).
 std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite = false);
-
-/// Who made a report: shown in it, and the only part of it not computed from the rows.
-struct Provenance {
-  std::string command;  ///< the command line
-  std::string machine;  ///< machine_description()
-};
-
-/// "HOST, N cores, CPU MODEL" of this machine.
-std::string machine_description();
 
 /// report.md: the table of cells, the definitions, the provenance. Same rows and provenance,
 /// same bytes, whatever the rows' order.

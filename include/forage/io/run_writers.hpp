@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "forage/io/provenance.hpp"
 #include "forage/metrics/metrics.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/world/scenario.hpp"
@@ -18,7 +19,12 @@ namespace forage::io {
 /// order and, within a tick, robot order. Fixed 6 decimals: byte-identical across runs.
 void write_trajectory_csv(std::ostream& out, const Trace& trace);
 
-void write_summary_json(std::ostream& out, const RunSummary& summary);
+/// The summary, then where the run came from: forage's version, the command line, every
+/// parameter of the planner resolved for the scenario's robot and their planner_params_hash(),
+/// and the sensor model (`disc`: every obstacle, robot and bound within sensor.range, no
+/// occlusion).
+void write_summary_json(std::ostream& out, const RunSummary& summary, const Scenario& scenario,
+                        const Provenance& provenance = {});
 
 /// Writes content to path whole: a temporary in the same directory, then rename over path.
 /// Throws std::runtime_error naming the path when it cannot.
@@ -55,7 +61,7 @@ class RunDirectory {
 
 /// Writes the files of a run (as below) into run.staging(), then commits it.
 void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary);
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance = {});
 
 /// Makes dir if needed and checks that a file can be written in it; throws InputError (field
 /// "--out") naming it when not. For outputs that are resumed or merged in place (bench).
@@ -75,10 +81,12 @@ void remove_stale_temporaries(const std::filesystem::path& dir);
 std::string path_component(std::string_view name);
 
 /// Everything a run leaves in dir: trajectory.csv; the figures map, heading and distance, each
-/// as .svg and .png (figures.hpp); viewer.html (viewer.hpp); scenario.yaml (scenario_text, the
-/// file as given); and last summary.json, so that its presence means the directory is complete.
-/// Creates dir if needed; written whole, through a RunDirectory.
+/// as .svg and .png (figures.hpp); viewer.html (viewer.hpp); scenario.yaml, the scenario as it
+/// ran (resolved_scenario(): overrides applied, derived defaults written out); scenario.given.yaml
+/// (scenario_text, the file as given, its grid paths made absolute); and last summary.json, so
+/// that its presence means the directory is complete. Creates dir if needed; written whole,
+/// through a RunDirectory.
 void write_run_directory(const std::filesystem::path& dir, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary);
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance = {});
 
 }  // namespace forage::io

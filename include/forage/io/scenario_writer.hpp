@@ -18,4 +18,10 @@ void write_scenario_yaml(std::ostream& out, const Scenario& scenario);
 /// The same, as a string.
 std::string scenario_yaml(const Scenario& scenario);
 
+/// The scenario as it runs, nothing left to a default that depends on it: every parameter of
+/// its planner with its value for the robot (planner_params()), sim.goal_tolerance, and each
+/// robot's start yaw and goal. Runs as the scenario does, tick for tick. Requires a validated
+/// scenario.
+Scenario resolved_scenario(const Scenario& scenario);
+
 }  // namespace forage::io
