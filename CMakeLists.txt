@@ -22,6 +22,12 @@ add_library(forage_warnings INTERFACE)
 target_compile_options(forage_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                  -Wno-sign-conversion
                                                  -Wno-missing-field-initializers)
+# g++ 12 reports -Wrestrict inside libstdc++'s std::string (char_traits.h: the memcpy of an
+# inlined string concatenation, "accessing 9223372036854775810 or more bytes") at -O2 and above,
+# where no copy can overlap: GCC bug 105329, fixed in GCC 13. Off for g++ 12 alone; any other
+# compiler keeps the warning.
+target_compile_options(forage_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # --- core: geometry, world, sensing, planning, robot, swarm, sim, metrics. No third-party deps.
 file(GLOB FORAGE_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)

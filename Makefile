@@ -11,18 +11,24 @@ FORAGE := $(BUILD)/forage
 SCENARIOS := $(sort $(wildcard scenarios/thesis/*.yaml)) $(sort $(wildcard scenarios/beyond/*.yaml)) \
              $(sort $(wildcard scenarios/maps/*.yaml))
 
-.PHONY: all setup build run test bench sanitize fuzz clean
+.PHONY: all setup configure build build-forage run test bench sanitize fuzz clean
 
 all: build
 
 setup:
 	@scripts/setup-deps
 
-build: setup
+configure: setup
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
 	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
-run: build
+# Only the tool `make run` runs, not the tests and benchmarks.
+build-forage: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target forage -- --no-print-directory
+
+run: build-forage
 	@for f in $(SCENARIOS); do \
 	  $(FORAGE) run $$f --out out/$$(basename $$f .yaml) || exit $$?; \
 	done

@@ -14,6 +14,7 @@
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/planning/registry.hpp"
+#include "forage/world/scenario.hpp"
 
 namespace forage::cli {
 
@@ -84,13 +85,13 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--scen", a->scen, "A MovingAI .scen file: each task a robot from cell centre to cell centre");
   cmd->add_option("--tasks", a->tasks, "With --scen: the tasks A-B (0-based, inclusive; default all)");
   cmd->add_option("--swarm", a->swarm, "With --scen: N consecutive tasks as one run of N robots (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, kMaxRobots));
   std::string planners;
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : ",") + std::string(n);
   cmd->add_option("--planners", a->planners,
                   "Comma-separated planners, each NAME or a variant NAME[KEY=VALUE,...] (default " + planners + ")");
   cmd->add_option("--seeds", a->seeds, "Seeds: N, A-B, or a comma-separated list of them (default 1-100)");
-  cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");
   cmd->add_option("--out", a->out, "Output directory; an existing one is resumed")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");

@@ -209,8 +209,8 @@ std::optional<OptimalPath> lattice_shortest_path(const Aabb& bounds, std::span<c
       double lo = 0.0, hi = 1.0;
       for (int it = 0; it < 12; ++it) {
         const double mid = 0.5 * (lo + hi);
-        const Vec2 w = v + (target - v) * mid;
-        if (point_free(w) && segment_free(p, w) && segment_free(w, q)) lo = mid;
+        const Vec2 pulled = v + (target - v) * mid;
+        if (point_free(pulled) && segment_free(p, pulled) && segment_free(pulled, q)) lo = mid;
         else hi = mid;
       }
       pts[k] = v + (target - v) * lo;

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -53,48 +54,91 @@ std::string duration_text(double seconds) {
   return fmt::format("{}:{:02}", s / 60, s % 60);
 }
 
-/// Runs done, rate and ETA on stderr: a bar redrawn in place on a terminal, else a plain line
-/// every 5 s or every tenth of the runs.
+/// Runs done, rate and ETA (EtaEstimator) on stderr: a bar redrawn in place on a terminal,
+/// else a plain line every 5 s or every tenth of the runs. A ticker redraws it between runs too,
+/// so that the ETA keeps counting down while the last, long runs finish.
 class Progress {
  public:
-  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet || total == 0), tty_(::isatty(2) == 1) {}
+  Progress(std::vector<std::size_t> group, int threads, bool quiet)
+      : total_(group.size()), quiet_(quiet || group.empty()), tty_(::isatty(2) == 1), eta_(std::move(group), threads) {
+    if (!quiet_) ticker_ = std::thread([this] { tick(); });
+  }
+  ~Progress() {
+    {
+      const std::lock_guard<std::mutex> guard(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    if (ticker_.joinable()) ticker_.join();
+  }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
-  void update(std::size_t done) {
+  void started(std::size_t job) {
+    const std::lock_guard<std::mutex> guard(mutex_);
+    eta_.started(job, seconds());
+  }
+  void finished(std::size_t job) {
+    const std::lock_guard<std::mutex> guard(mutex_);
+    eta_.finished(job, seconds());
+    ++done_;
+    print(false);
+  }
+
+ private:
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  void tick() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!stop_ && done_ < total_) {
+      wake_.wait_for(lock, std::chrono::seconds(1));
+      if (!stop_ && done_ < total_) print(true);
+    }
+  }
+
+  // Under mutex_.
+  void print(bool ticking) {
     if (quiet_) return;
     const auto now = Clock::now();
     const double since_print = std::chrono::duration<double>(now - last_print_).count();
-    const bool last = done == total_;
+    const bool last = done_ == total_;
     if (tty_) {
-      if (!last && since_print < 0.1) return;
+      if (!last && since_print < (ticking ? 0.9 : 0.1)) return;
     } else {
-      const std::size_t decile = done * 10 / total_;
+      const std::size_t decile = done_ * 10 / total_;
       if (!last && since_print < 5.0 && decile == last_decile_) return;
       last_decile_ = decile;
     }
     last_print_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
-    const std::string eta = rate > 0.0 ? duration_text(static_cast<double>(total_ - done) / rate) : "?";
+    const double elapsed = seconds();
+    const double rate = elapsed > 0.0 ? static_cast<double>(done_) / elapsed : 0.0;
+    const std::optional<double> left = eta_.remaining(elapsed);
+    const std::string eta = left ? duration_text(*left) : "?";
     if (tty_) {
       constexpr int kWidth = 30;
-      const int filled = static_cast<int>(kWidth * done / total_);
+      const int filled = static_cast<int>(kWidth * done_ / total_);
       std::fprintf(stderr, "\r[%s%s] %zu/%zu runs  %.1f runs/s  ETA %s   ", std::string(filled, '#').c_str(),
-                   std::string(kWidth - filled, '.').c_str(), done, total_, rate, eta.c_str());
+                   std::string(kWidth - filled, '.').c_str(), done_, total_, rate, eta.c_str());
       if (last) std::fputc('\n', stderr);
     } else {
-      std::fprintf(stderr, "bench: %zu/%zu runs (%.0f%%), %.1f runs/s, ETA %s\n", done, total_,
-                   100.0 * static_cast<double>(done) / static_cast<double>(total_), rate, eta.c_str());
+      std::fprintf(stderr, "bench: %zu/%zu runs (%.0f%%), %.1f runs/s, ETA %s\n", done_, total_,
+                   100.0 * static_cast<double>(done_) / static_cast<double>(total_), rate, eta.c_str());
     }
     std::fflush(stderr);
   }
 
- private:
   std::size_t total_;
   bool quiet_;
   bool tty_;
+  EtaEstimator eta_;
+  std::size_t done_ = 0;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_print_ = Clock::now();
   std::size_t last_decile_ = 0;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  std::thread ticker_;  // last: started once everything it reads is made
 };
 
 /// runs.csv opened for appending whole runs.
@@ -261,6 +305,48 @@ void require_directory(const std::filesystem::path& out) {
 
 }  // namespace
 
+EtaEstimator::EtaEstimator(std::vector<std::size_t> group, int threads)
+    : group_(std::move(group)), threads_(std::max(1, threads)) {
+  for (std::size_t g : group_) {
+    if (g >= groups_.size()) groups_.resize(g + 1);
+    ++groups_[g].waiting;
+  }
+}
+
+void EtaEstimator::started(std::size_t job, double t) {
+  --groups_[group_[job]].waiting;
+  running_[job] = t;
+}
+
+void EtaEstimator::finished(std::size_t job, double t) {
+  const auto it = running_.find(job);
+  const double took = it != running_.end() ? t - it->second : 0.0;
+  if (it != running_.end()) running_.erase(it);
+  Group& g = groups_[group_[job]];
+  ++g.finished;
+  g.total += took;
+  ++finished_;
+  total_ += took;
+}
+
+double EtaEstimator::expected(std::size_t group) const {
+  const Group& g = groups_[group];
+  return g.finished > 0 ? g.total / static_cast<double>(g.finished) : total_ / static_cast<double>(finished_);
+}
+
+std::optional<double> EtaEstimator::remaining(double t) const {
+  if (finished_ == 0) return std::nullopt;
+  double work = 0.0;
+  for (std::size_t g = 0; g < groups_.size(); ++g) work += static_cast<double>(groups_[g].waiting) * expected(g);
+  double longest = 0.0;
+  for (const auto& [job, start] : running_) {
+    const double rest = std::max(0.0, expected(group_[job]) - (t - start));
+    work += rest;
+    longest = std::max(longest, rest);
+  }
+  return std::max(longest, work / static_cast<double>(threads_));
+}
+
 std::vector<std::filesystem::path> expand_scenario_paths(std::span<const std::string> paths) {
   std::vector<std::filesystem::path> out;
   for (const std::string& p : paths) {
@@ -348,18 +434,22 @@ BenchSummary run_bench(const BenchOptions& options) {
     if (std::filesystem::file_size(csv) == 0) out.append(std::string(kRunsHeader) + "\n");
     std::mutex lock;
     std::size_t done = 0;
-    Progress progress(pending.size(), options.quiet);
+    std::vector<std::size_t> group;
+    for (const BenchJob& j : pending) group.push_back(j.scenario * options.planners.size() + j.planner);
+    Progress progress(std::move(group), threads, options.quiet);
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size(), 1), [&](const auto& range) {
         for (std::size_t k = range.begin(); k != range.end(); ++k) {
           const BenchJob& j = pending[k];
+          progress.started(k);
           const std::vector<BenchRow> rows = run_one(scenarios[j.scenario].scenario, options.planners[j.planner],
                                                      j.seed, optimal[j.scenario], scenarios[j.scenario].scen_optimal);
           std::string text;
           for (const BenchRow& r : rows) text += format_row(r);
           const std::lock_guard<std::mutex> guard(lock);
           out.append(text);
-          progress.update(++done);
+          ++done;
+          progress.finished(k);
         }
       });
     });

@@ -218,3 +218,30 @@ TEST(Report, ChartsAreDeterministicImages) {
 
 }  // namespace
 }  // namespace forage::io
+
+namespace forage::io {
+namespace {
+
+// The ETA counts each run at its own group's cost and the runs in flight, so it stays fair to
+// the end of a bench whose last runs are its longest (issue 12.5).
+TEST(Eta, CountsEachGroupsCostAndTheRunsInFlight) {
+  EtaEstimator eta({0, 0, 1, 1}, 2);  // jobs 0 and 1 quick, 2 and 3 slow
+  EXPECT_FALSE(eta.remaining(0.0));
+  eta.started(0, 0.0);
+  eta.started(2, 0.0);
+  eta.finished(0, 1.0);
+  // Job 1 to start (1 s, its group's mean), job 3 at the mean of all (1 s), job 2 in flight.
+  EXPECT_DOUBLE_EQ(*eta.remaining(1.0), (1.0 + 1.0 + 0.0) / 2.0);
+  eta.started(1, 1.0);
+  eta.finished(1, 2.0);
+  eta.finished(2, 100.0);  // the slow group takes 100 s
+  eta.started(3, 100.0);
+  // Only job 3 is left: 100 s of its group less the 40 s it has run, not shared by two threads.
+  EXPECT_DOUBLE_EQ(*eta.remaining(140.0), 60.0);
+  EXPECT_DOUBLE_EQ(*eta.remaining(250.0), 0.0);
+  eta.finished(3, 200.0);
+  EXPECT_DOUBLE_EQ(*eta.remaining(200.0), 0.0);
+}
+
+}  // namespace
+}  // namespace forage::io

@@ -36,7 +36,7 @@ TEST(FieldWindow, SolidCutOffIsStillProvedInsideTheWindow) {
   MemoryMap map({{-1e5, -1e5}, {1e5, 1e5}}, 0.5);
   const auto [cx, cy] = map.cell_of({0.0, 0.0});
   for (int k = -10; k <= 10; ++k) {
-    for (const auto [x, y] : {std::pair{cx + k, cy - 10}, {cx + k, cy + 10}, {cx - 10, cy + k}, {cx + 10, cy + k}}) {
+    for (const auto& [x, y] : {std::pair{cx + k, cy - 10}, {cx + k, cy + 10}, {cx - 10, cy + k}, {cx + 10, cy + k}}) {
       map.add(x, y, kMapSolid | kMapTight | kMapRoomy);
     }
   }

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -175,6 +176,36 @@ struct BenchJob {
 /// The combinations of shard, in index order.
 std::vector<BenchJob> bench_jobs(std::size_t scenarios, std::size_t planners, std::span<const std::uint64_t> seeds,
                                  Shard shard = {});
+
+/// The time left of a bench, from the runs finished so far. A run still to start is expected to
+/// take the mean time of the finished runs of its group (its scenario x planner: their costs
+/// differ by orders of magnitude), or of all finished runs while its group has none; a run in
+/// flight, that less the time it has run (and at least 0). Their sum is shared by the threads,
+/// but the estimate is never less than the longest remainder of a run in flight: at the end of
+/// a bench the last, long runs are what it waits for.
+class EtaEstimator {
+ public:
+  /// group[k]: the group of job k. threads >= 1.
+  EtaEstimator(std::vector<std::size_t> group, int threads);
+  void started(std::size_t job, double t);   ///< t [s] on any clock, the same for every call
+  void finished(std::size_t job, double t);
+  /// Seconds left at time t; none before any run has finished.
+  std::optional<double> remaining(double t) const;
+
+ private:
+  struct Group {
+    std::size_t waiting = 0;  // jobs not started
+    std::size_t finished = 0;
+    double total = 0.0;       // their time [s]
+  };
+  double expected(std::size_t group) const;
+  std::vector<std::size_t> group_;
+  std::vector<Group> groups_;
+  std::map<std::size_t, double> running_;  // job -> start time
+  std::size_t finished_ = 0;
+  double total_ = 0.0;
+  int threads_ = 1;
+};
 
 /// Scenario files from files and directories (a directory = every *.yaml in it, sorted), in the
 /// order given. Throws ScenarioError naming a path that does not exist or a directory without
