@@ -5,6 +5,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "forage/validation/validate.hpp"
 #include "forage/world/spatial_index.hpp"
 
 namespace forage::bench {

@@ -51,10 +51,6 @@ double clearance_of(Vec2 p, const Observation& obs) {
 
 }  // namespace
 
-double moving_allowance(const SensedObstacle& o, const Scale& scale) {
-  return norm(o.velocity) * scale.body_time();
-}
-
 double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
   return obstacle_cost_sum(theta, obs.obstacles, obs.virtual_obstacles, params) +
          bfo_goal_cost(theta, obs.goal, params.h_goal, params.w_goal);
@@ -127,12 +123,6 @@ std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, 
   const auto best = bfo_select(scored);
   if (!best) return std::nullopt;
   return scored[*best].point;
-}
-
-double regulated_speed(const Observation& obs, const Scale& scale) {
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const SensedObstacle& o : obs.obstacles) clearance = std::min(clearance, o.surface.distance - obs.robot_radius);
-  return scale.max_speed * std::clamp(clearance / scale.body(), 0.15, 1.0);
 }
 
 Forager::Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "forage/planning/bfo.hpp"
+#include "forage/planning/regulation.hpp"
 
 namespace forage {
 

@@ -11,6 +11,7 @@
 
 #include "forage/error.hpp"
 #include "forage/metrics/optimal_path.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage {
 

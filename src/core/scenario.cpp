@@ -10,7 +10,6 @@
 #include <variant>
 
 #include "forage/error.hpp"
-#include "forage/planning/registry.hpp"
 #include "forage/world/spatial_index.hpp"
 
 namespace forage {
@@ -302,7 +301,7 @@ World make_world(const Scenario& scenario) {
   return World(scenario.bounds, scenario.obstacles, std::max(0.5 * scenario.sensor.range, 1.0));
 }
 
-void validate(const Scenario& s) {
+void validate_world(const Scenario& s) {
   validate_bounds(s.bounds);
   if (s.obstacles.size() > kMaxObstacles) {
     throw InputError("obstacles", "too many obstacles: at most " + std::to_string(kMaxObstacles) + ", got " +
@@ -318,8 +317,6 @@ void validate(const Scenario& s) {
   require_positive(s.robot.max_wheel_speed, "robot.max_wheel_speed");
   require_positive(s.robot.max_wheel_accel, "robot.max_wheel_accel");
   require_size(s.sensor.range, "sensor.range");
-
-  validate_planner(s.planner, scale_of(s));
 
   if (s.swarm.comm_range) require_positive(*s.swarm.comm_range, "swarm.comm_range");
   require_non_negative(s.swarm.latency, "swarm.latency");

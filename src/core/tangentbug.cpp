@@ -6,7 +6,7 @@
 #include <optional>
 #include <variant>
 
-#include "forage/planning/bfo.hpp"
+#include "forage/planning/regulation.hpp"
 
 namespace forage {
 

@@ -31,6 +31,7 @@
 #include "forage/metrics/optimal_path.hpp"
 #include "forage/planning/registry.hpp"
 #include "forage/sim/simulation.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage::io {
 

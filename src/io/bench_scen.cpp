@@ -6,6 +6,7 @@
 #include "forage/io/bench.hpp"
 #include "forage/io/grid_reader.hpp"
 #include "forage/io/scenario_loader.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage::io {
 

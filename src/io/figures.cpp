@@ -227,6 +227,16 @@ constexpr double kBottom = 64.0;
 
 void set_colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
+/// Fills the current path (fill at alpha), then outlines it with edge, width [px]: every marker
+/// and disc of the figures is drawn so.
+void fill_and_outline(cairo_t* cr, Rgb fill, double alpha, Rgb edge, double width) {
+  set_colour(cr, fill, alpha);
+  cairo_fill_preserve(cr);
+  set_colour(cr, edge);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+}
+
 enum class Align : std::uint8_t { Start, Middle, End };
 
 /// Text at (x, y): h aligns it left/centre/right of x, v top/middle/bottom of y. vertical turns
@@ -354,21 +364,13 @@ void goal_marker(cairo_t* cr, Vec2 c, double u) {
   cairo_line_to(cr, c.x + 0.866 * s, c.y + 0.5 * s);
   cairo_line_to(cr, c.x - 0.866 * s, c.y + 0.5 * s);
   cairo_close_path(cr);
-  set_colour(cr, kGoal);
-  cairo_fill_preserve(cr);
-  set_colour(cr, kInk);
-  cairo_set_line_width(cr, 1.0 * u);
-  cairo_stroke(cr);
+  fill_and_outline(cr, kGoal, 1.0, kInk, 1.0 * u);
 }
 
 void start_marker(cairo_t* cr, Vec2 c, Rgb colour, double u) {
   cairo_new_path(cr);
   cairo_arc(cr, c.x, c.y, 5.0 * u, 0.0, 2.0 * kPi);
-  set_colour(cr, colour);
-  cairo_fill_preserve(cr);
-  set_colour(cr, kInk);
-  cairo_set_line_width(cr, 1.0 * u);
-  cairo_stroke(cr);
+  fill_and_outline(cr, colour, 1.0, kInk, 1.0 * u);
 }
 
 /// A red X where a robot ended stuck; ringed where it collided. A white halo keeps it readable
@@ -393,11 +395,7 @@ void failure_marker(cairo_t* cr, Vec2 c, RobotStatus status, double u) {
 void virtual_disc(cairo_t* cr, Vec2 c, double r, double u) {
   cairo_new_path(cr);
   cairo_arc(cr, c.x, c.y, r, 0.0, 2.0 * kPi);
-  set_colour(cr, kVirtualFill, 0.35);
-  cairo_fill_preserve(cr);
-  set_colour(cr, kVirtualEdge);
-  cairo_set_line_width(cr, 1.2 * u);
-  cairo_stroke(cr);
+  fill_and_outline(cr, kVirtualFill, 0.35, kVirtualEdge, 1.2 * u);
 }
 
 struct LegendRow {
@@ -816,11 +814,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
         const Vec2 p{a.px(v.t), a.py(value_at(r, r.distance, v.t))};
         cairo_new_path(cr);
         cairo_arc(cr, p.x, p.y, 4.5 * u, 0.0, 2.0 * kPi);
-        set_colour(cr, kVirtualFill);
-        cairo_fill_preserve(cr);
-        set_colour(cr, kWhite);
-        cairo_set_line_width(cr, 1.2 * u);
-        cairo_stroke(cr);
+        fill_and_outline(cr, kVirtualFill, 1.0, kWhite, 1.2 * u);
       }
       // Numbers where there is room for them; a burst of creations keeps its first.
       if (a.px(v.t) - last_label >= 16.0 * u) {

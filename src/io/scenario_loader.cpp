@@ -1,5 +1,6 @@
 #include "forage/io/scenario_loader.hpp"
 #include "forage/io/grid_reader.hpp"
+#include "forage/validation/validate.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>

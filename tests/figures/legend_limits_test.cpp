@@ -4,6 +4,7 @@
 
 #include "forage/io/figures.hpp"
 #include "forage/sim/simulation.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage::io {
 namespace {

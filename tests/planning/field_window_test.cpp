@@ -6,6 +6,7 @@
 
 #include "forage/planning/memory_map.hpp"
 #include "forage/sim/simulation.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage {
 namespace {

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "forage/error.hpp"
+#include "forage/validation/validate.hpp"
 #include "forage/world/scenario.hpp"
 
 namespace forage::io {

@@ -32,6 +32,7 @@
 
 #include "forage/planning/params.hpp"
 #include "forage/planning/planner.hpp"
+#include "forage/planning/regulation.hpp"
 
 namespace forage {
 
@@ -89,19 +90,9 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
 /// has the smallest e_d; none when no candidate is admissible.
 std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored);
 
-/// The extra clearance kept from a moving obstacle (another robot, say): the distance it covers
-/// in one body time (diameter / top speed: 0.5 s for the reference robot), about the time the
-/// robot takes to drive to a candidate [m].
-double moving_allowance(const SensedObstacle& o, const Scale& scale);
-
 /// True when a sensed moving obstacle (another robot, say) is within reach of the candidate
 /// circle, or a body diameter beyond it: then an empty plan may only mean "wait".
 bool blocked_by_moving(const Observation& obs, double step, double margin, const Scale& scale);
-
-/// A speed cap from the body's clearance to what it senses (Nav2 RPP's proximity regulation):
-/// top speed beyond one body diameter, down to 15% of it at contact. Slower near obstacles, the
-/// turn towards a new target sweeps the body less far sideways [m/s].
-double regulated_speed(const Observation& obs, const Scale& scale);
 
 /// One BFO foraging decision, shared by `bfo` and `swbfo`: samples, scores and selects.
 std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, const Scale& scale, Rng& rng);

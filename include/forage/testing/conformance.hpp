@@ -27,6 +27,7 @@
 #include "forage/metrics/metrics.hpp"
 #include "forage/planning/registry.hpp"
 #include "forage/sim/simulation.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage::conformance {
 

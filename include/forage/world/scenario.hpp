@@ -86,9 +86,10 @@ inline constexpr double kMaxTicks = 1.0e6;
 inline constexpr double kMaxStepRadii = 100.0;
 
 /// Throws InputError for the first rule broken: bounds, positive sizes, point counts,
-/// robot names and goals, starts and goals inside the bounds, starts clear of obstacles,
-/// the planner name and its parameters.
-void validate(const Scenario& scenario);
+/// robot names and goals, starts and goals inside the bounds, starts clear of obstacles.
+/// The planner's name and parameters are planning's to check: validate() (validation/
+/// validate.hpp) checks both.
+void validate_world(const Scenario& scenario);
 
 /// The world of a scenario (its bounds and obstacles).
 World make_world(const Scenario& scenario);
