@@ -30,7 +30,13 @@ target_compile_options(forage_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # --- core: geometry, world, sensing, planning, robot, swarm, sim, metrics. No third-party deps.
-file(GLOB FORAGE_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+# src/ mirrors include/forage/: one folder a module (docs/architecture.md).
+set(FORAGE_CORE_MODULES geometry robot world planning swarm sim validation metrics generators)
+set(FORAGE_CORE_SOURCES "")
+foreach(module IN LISTS FORAGE_CORE_MODULES)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND FORAGE_CORE_SOURCES ${sources})
+endforeach()
 add_library(forage_core ${FORAGE_CORE_SOURCES})
 add_library(forage::core ALIAS forage_core)
 target_compile_features(forage_core PUBLIC cxx_std_20)
@@ -60,8 +66,11 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(TBB REQUIRED)  # the bench's parallel runs and the parallel executor
-file(GLOB FORAGE_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+# src/io/: scenario/ (scenario I/O), run/ (a run's files), figures/ (and their drawing
+# primitives), bench/.
+file(GLOB_RECURSE FORAGE_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 add_library(forage_io ${FORAGE_IO_SOURCES})
+target_include_directories(forage_io PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 add_library(forage::io ALIAS forage_io)
 target_link_libraries(forage_io PUBLIC forage_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PkgConfig::CAIRO TBB::tbb ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:forage_warnings>)

@@ -9,7 +9,7 @@
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_writer.hpp"
 #include "forage/metrics/optimal_path.hpp"
-#include "forage/world/generators.hpp"
+#include "forage/generators/generators.hpp"
 
 namespace forage::cli {
 

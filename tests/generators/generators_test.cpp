@@ -9,7 +9,7 @@
 
 #include "forage/io/scenario_writer.hpp"
 #include "forage/metrics/optimal_path.hpp"
-#include "forage/world/generators.hpp"
+#include "forage/generators/generators.hpp"
 #include "test_support.hpp"
 
 namespace forage {

@@ -15,8 +15,8 @@
 
 #include "forage/error.hpp"
 #include "forage/io/run_writers.hpp"
-#include "cairo_canvas.hpp"
-#include "grid_image.hpp"
+#include "figures/cairo_canvas.hpp"
+#include "figures/grid_image.hpp"
 
 namespace forage::io {
 

@@ -1,4 +1,4 @@
-#include "grid_image.hpp"
+#include "figures/grid_image.hpp"
 
 #include <cmath>
 #include <cstdint>

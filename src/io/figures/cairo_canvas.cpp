@@ -1,4 +1,4 @@
-#include "cairo_canvas.hpp"
+#include "figures/cairo_canvas.hpp"
 
 #include <cairo-svg.h>
 

@@ -16,7 +16,7 @@
 
 #include "forage/io/bench.hpp"
 #include "forage/io/run_writers.hpp"
-#include "cairo_canvas.hpp"
+#include "figures/cairo_canvas.hpp"
 
 namespace forage::io {
 

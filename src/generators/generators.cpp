@@ -1,4 +1,4 @@
-#include "forage/world/generators.hpp"
+#include "forage/generators/generators.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 #include <variant>
 
 #include "forage/io/figures.hpp"
-#include "grid_image.hpp"
+#include "figures/grid_image.hpp"
 
 namespace forage::io {
 
