@@ -30,6 +30,13 @@ target_compile_options(forage_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # --- core: geometry, world, sensing, planning, robot, swarm, sim, metrics. No third-party deps.
+# src/ mirrors include/forage/: one folder a module (docs/architecture.md). A module that
+# includes one above it or beside it stops the configuration (cmake/check_layers.cmake).
+execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                RESULT_VARIABLE FORAGE_LAYERS_STATUS ERROR_VARIABLE FORAGE_LAYERS_ERROR)
+if(NOT FORAGE_LAYERS_STATUS EQUAL 0)
+  message(FATAL_ERROR "${FORAGE_LAYERS_ERROR}")
+endif()
 # src/ mirrors include/forage/: one folder a module (docs/architecture.md).
 set(FORAGE_CORE_MODULES geometry robot world planning swarm sim validation metrics generators)
 set(FORAGE_CORE_SOURCES "")
