@@ -103,7 +103,9 @@ TEST(GridShape, ClosestPointMatchesBruteForceOverSquares) {
       // The bounded query agrees within its bound and gives up beyond it.
       const SurfacePoint near = closest_point_within(g, p, s.distance + 1e-9);
       EXPECT_EQ(near.distance, s.distance);
-      if (s.distance > 0.1) EXPECT_EQ(closest_point_within(g, p, s.distance - 0.05).distance, kInf);
+      if (s.distance > 0.1) {
+        EXPECT_EQ(closest_point_within(g, p, s.distance - 0.05).distance, kInf);
+      }
       EXPECT_LE(grid_distance_lower_bound(g, p), s.distance + 1e-12);
     }
   }

@@ -65,7 +65,7 @@ TEST(LatticePath, AroundAWallOfCells) {
   const Vec2 a{1.5, 1.0}, c1{4, 8}, c2{5, 8};
   const double leg = std::sqrt(norm2(c1 - a) - r * r);
   const double arc_angle = std::atan2(c1.x - a.x, c1.y - a.y) - std::asin(r / norm(c1 - a));
-  const double exact = 2.0 * (leg + r * (std::acos(-1.0) / 2.0 - arc_angle)) + 1.0;
+  const double exact = 2.0 * (leg + r * (std::acos(-1.0) / 2.0 - arc_angle)) + distance(c1, c2);
   EXPECT_GE(path->length, exact - 1e-9);
   EXPECT_LE(path->length, exact * 1.03) << "within 3% of the exact length";
   for (std::size_t k = 0; k + 1 < path->points.size(); ++k) {
