@@ -22,9 +22,28 @@ add_library(forage_warnings INTERFACE)
 target_compile_options(forage_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                  -Wno-sign-conversion
                                                  -Wno-missing-field-initializers)
+# g++ 12 reports -Wrestrict inside libstdc++'s std::string (char_traits.h: the memcpy of an
+# inlined string concatenation, "accessing 9223372036854775810 or more bytes") at -O2 and above,
+# where no copy can overlap: GCC bug 105329, fixed in GCC 13. Off for g++ 12 alone; any other
+# compiler keeps the warning.
+target_compile_options(forage_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 # --- core: geometry, world, sensing, planning, robot, swarm, sim, metrics. No third-party deps.
-file(GLOB FORAGE_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+# src/ mirrors include/forage/: one folder a module (docs/architecture.md). A module that
+# includes one above it or beside it stops the configuration (cmake/check_layers.cmake).
+execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                RESULT_VARIABLE FORAGE_LAYERS_STATUS ERROR_VARIABLE FORAGE_LAYERS_ERROR)
+if(NOT FORAGE_LAYERS_STATUS EQUAL 0)
+  message(FATAL_ERROR "${FORAGE_LAYERS_ERROR}")
+endif()
+# src/ mirrors include/forage/: one folder a module (docs/architecture.md).
+set(FORAGE_CORE_MODULES geometry robot world planning swarm sim validation metrics generators)
+set(FORAGE_CORE_SOURCES "")
+foreach(module IN LISTS FORAGE_CORE_MODULES)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND FORAGE_CORE_SOURCES ${sources})
+endforeach()
 add_library(forage_core ${FORAGE_CORE_SOURCES})
 add_library(forage::core ALIAS forage_core)
 target_compile_features(forage_core PUBLIC cxx_std_20)
@@ -34,6 +53,18 @@ target_include_directories(forage_core PUBLIC
 target_link_libraries(forage_core PRIVATE $<BUILD_INTERFACE:forage_warnings>)
 set_target_properties(forage_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
+# forage/version.hpp: the git description of the tree, refreshed at every build (cmake/version.cmake)
+# and once now, so that the header exists before the first build. A plugin compiles it in, and the
+# loader compares it with forage's own (planning/plugin.hpp).
+set(FORAGE_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
+set(FORAGE_VERSION_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DOUT=${FORAGE_GENERATED_INCLUDE}/forage/version.hpp -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${FORAGE_VERSION_ARGS})
+add_custom_target(forage_version COMMAND ${CMAKE_COMMAND} ${FORAGE_VERSION_ARGS}
+                  BYPRODUCTS ${FORAGE_GENERATED_INCLUDE}/forage/version.hpp VERBATIM)
+add_dependencies(forage_core forage_version)
+target_include_directories(forage_core PUBLIC $<BUILD_INTERFACE:${FORAGE_GENERATED_INCLUDE}>)
+
 # --- io: YAML scenarios, CSV/JSON writers, cairo figures (SVG and PNG), the viewer. The only
 # target that links third-party libraries.
 find_package(yaml-cpp REQUIRED)
@@ -42,11 +73,14 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(TBB REQUIRED)  # the bench's parallel runs and the parallel executor
-file(GLOB FORAGE_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+# src/io/: scenario/ (scenario I/O), run/ (a run's files), figures/ (and their drawing
+# primitives), bench/.
+file(GLOB_RECURSE FORAGE_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
 add_library(forage_io ${FORAGE_IO_SOURCES})
+target_include_directories(forage_io PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 add_library(forage::io ALIAS forage_io)
 target_link_libraries(forage_io PUBLIC forage_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                      PkgConfig::CAIRO TBB::tbb $<BUILD_INTERFACE:forage_warnings>)
+                      PkgConfig::CAIRO TBB::tbb ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:forage_warnings>)
 set_target_properties(forage_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 
 if(FORAGE_BUILD_APPS)
@@ -90,8 +124,10 @@ include(CMakePackageConfigHelpers)
 install(TARGETS forage_core forage_io EXPORT forageTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/forage DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${FORAGE_GENERATED_INCLUDE}/forage/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/forage)
 if(FORAGE_BUILD_APPS)
-  install(TARGETS forage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # Exported as forage::forage, so that a project can run the installed tool (examples/custom_planner).
+  install(TARGETS forage EXPORT forageTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(EXPORT forageTargets NAMESPACE forage:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/forage)
 configure_package_config_file(cmake/forageConfig.cmake.in ${PROJECT_BINARY_DIR}/forageConfig.cmake

@@ -10,39 +10,15 @@
 
 #include "commands.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/planning/registry.hpp"
+#include "forage/world/scenario.hpp"
 
 namespace forage::cli {
 
 namespace {
-
-/// This process's command line, shell-quoted where needed, for the report: read back from
-/// /proc so that the commands need no access to main's argv.
-std::string command_line() {
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::string out;
-  std::size_t pos = 0;
-  while (pos < raw.size()) {
-    const std::size_t end = std::min(raw.find('\0', pos), raw.size());
-    const std::string arg = raw.substr(pos, end - pos);
-    pos = end + 1;
-    const bool plain =
-        !arg.empty() && arg.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
-                                              "_./:=,+-@%") == std::string::npos;
-    if (!out.empty()) out += ' ';
-    if (plain) {
-      out += arg;
-    } else {
-      out += '\'';
-      for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      out += '\'';
-    }
-  }
-  return out;
-}
 
 /// Bad values of our own flags are usage errors (exit 2); scenario errors keep their own form.
 template <class F>
@@ -67,9 +43,11 @@ struct BenchArgs {
   std::string shard = "0/1";
   std::string out;
   bool quiet = false;
+  std::vector<std::string> plugins;
 };
 
 int bench(const BenchArgs& a) {
+  load_plugins(a.plugins);
   io::BenchOptions options;
   options.scenarios = io::expand_scenario_paths(a.scenarios);
   if (!a.scen.empty()) {
@@ -91,7 +69,7 @@ int bench(const BenchArgs& a) {
   options.out = a.out;
   io::require_writable_directory(options.out);
   options.quiet = a.quiet;
-  options.provenance = {command_line(), io::machine_description()};
+  options.provenance = {.command = io::command_line(), .machine = io::machine_description()};
   const io::BenchSummary s = as_usage([&] { return io::run_bench(options); });
   fmt::print("bench: {} runs in {:.1f} s ({} of {} already recorded); {} rows -> {}\n", s.ran, s.seconds, s.recorded,
              s.combinations, s.rows, (options.out / "report.md").string());
@@ -107,16 +85,17 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--scen", a->scen, "A MovingAI .scen file: each task a robot from cell centre to cell centre");
   cmd->add_option("--tasks", a->tasks, "With --scen: the tasks A-B (0-based, inclusive; default all)");
   cmd->add_option("--swarm", a->swarm, "With --scen: N consecutive tasks as one run of N robots (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, kMaxRobots));
   std::string planners;
   for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : ",") + std::string(n);
   cmd->add_option("--planners", a->planners,
                   "Comma-separated planners, each NAME or a variant NAME[KEY=VALUE,...] (default " + planners + ")");
   cmd->add_option("--seeds", a->seeds, "Seeds: N, A-B, or a comma-separated list of them (default 1-100)");
-  cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");
   cmd->add_option("--out", a->out, "Output directory; an existing one is resumed")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  add_plugin_option(cmd, a->plugins);
   return [cmd, a]() { return *cmd ? bench(*a) : -1; };
 }
 
@@ -131,7 +110,7 @@ Action add_bench_merge_command(CLI::App& app) {
     const std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
     io::require_writable_directory(*out);
     const std::size_t rows = as_usage([&] {
-      return io::merge_bench(paths, *out, {command_line(), io::machine_description()});
+      return io::merge_bench(paths, *out, {.command = io::command_line(), .machine = io::machine_description()});
     });
     fmt::print("bench-merge: {} rows from {} directories -> {}\n", rows, paths.size(),
                (std::filesystem::path(*out) / "report.md").string());

@@ -6,11 +6,13 @@
 #include <string>
 
 #include "commands.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/metrics/metrics.hpp"
 #include "forage/planning/registry.hpp"
 #include "forage/sim/simulation.hpp"
+#include "forage/validation/validate.hpp"
 
 namespace forage::cli {
 
@@ -24,6 +26,7 @@ struct RunOptions {
   std::string out;
   std::string share;
   std::vector<std::string> params;  // KEY=VALUE
+  std::vector<std::string> plugins;
 };
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -34,6 +37,7 @@ double cpu_seconds() {
 }
 
 int run(const RunOptions& opt, bool seed_given) {
+  load_plugins(opt.plugins);
   const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
   io::RunOverrides overrides{.planner = opt.planner};
   for (const std::string& kv : opt.params) {
@@ -58,7 +62,8 @@ int run(const RunOptions& opt, bool seed_given) {
   Simulation sim(scenario);
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
-  io::write_run_directory(run_dir, text, scenario, trace, summary);
+  io::write_run_directory(run_dir, text, scenario, trace, summary,
+                          {.command = io::command_line(), .machine = io::machine_description()});
 
   std::string outcome;
   for (const auto& r : summary.robots) {
@@ -83,6 +88,7 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
   cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));
+  add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

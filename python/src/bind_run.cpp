@@ -15,6 +15,7 @@
 
 #include "bindings.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/metrics/metrics.hpp"
@@ -103,7 +104,8 @@ py::dict trajectory_columns(const RobotTrace& rt) {
 
 std::string summary_json(const RunResult& r) {
   std::ostringstream out;
-  io::write_summary_json(out, r.summary);
+  // Provenance as the CLI writes it, with the Python call for the command line.
+  io::write_summary_json(out, r.summary, r.scenario, io::Provenance{.command = "python: forage.run", .machine = {}});
   return out.str();
 }
 

@@ -30,7 +30,9 @@ def test_arrays_equal_the_clis_trajectory_csv(thesis, forage_cli, tmp_path, scen
     assert r.trajectory_csv() == csv_text
 
     summary = json.loads((out / "summary.json").read_text())
-    summary.pop("cpu_seconds", None)
     mine = dict(r.summary)
-    mine.pop("cpu_seconds", None)
+    assert mine["command"] == "python: forage.run"
+    for run_specific in ("cpu_seconds", "command"):
+        summary.pop(run_specific, None)
+        mine.pop(run_specific, None)
     assert mine == summary

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "forage/error.hpp"
+#include "forage/validation/validate.hpp"
 #include "forage/world/scenario.hpp"
 
 namespace forage::io {

@@ -1,0 +1,207 @@
+#include "forage/planning/bfo.hpp"
+
+#include "forage/planning/safety.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace forage {
+
+double bfo_obstacle_cost(double d, double h_obstacle, double w_obstacle) {
+  d = std::max(d, 0.0);
+  return h_obstacle * std::exp(-w_obstacle * d * d);
+}
+
+double bfo_goal_cost(Vec2 theta, Vec2 goal, double h_goal, double w_goal) {
+  return -h_goal * std::exp(-w_goal * distance2(theta, goal));
+}
+
+namespace {
+
+/// Beyond this exponent a Gaussian is below 1e-30 of its height: skipping it changes no
+/// comparison the selection rule makes at the costs that matter, and saves the exp().
+constexpr double kNegligibleExponent = 69.0;
+
+double obstacle_cost(double d, const BfoParams& params, double d_max2) {
+  return d > 0.0 && d * d > d_max2 ? 0.0 : bfo_obstacle_cost(d, params.h_obstacle, params.w_obstacle);
+}
+
+double obstacle_cost_sum(Vec2 theta, std::span<const SensedObstacle> sensed, std::span<const VirtualObstacle> vos,
+                         const BfoParams& params) {
+  const double d_max2 = kNegligibleExponent / params.w_obstacle;
+  double j = 0.0;
+  for (const SensedObstacle& o : sensed) {
+    // The edges of the bounds limit where the body may go (the safety test) but do not repel:
+    // the thesis's cost knows no arena, and a goal a few metres from an edge would otherwise
+    // sit in the edge's Gaussian, out of the goal's weak reach near its centre.
+    if (o.kind == SensedKind::Boundary) continue;
+    j += obstacle_cost(surface_distance(o, theta), params, d_max2);
+  }
+  for (const VirtualObstacle& v : vos) j += obstacle_cost(distance(theta, v.center) - v.radius, params, d_max2);
+  return j;
+}
+
+double clearance_of(Vec2 p, const Observation& obs) {
+  double c = std::numeric_limits<double>::infinity();
+  for (const SensedObstacle& o : obs.obstacles) c = std::min(c, surface_distance(o, p));
+  return c;
+}
+
+}  // namespace
+
+double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
+  return obstacle_cost_sum(theta, obs.obstacles, obs.virtual_obstacles, params) +
+         bfo_goal_cost(theta, obs.goal, params.h_goal, params.w_goal);
+}
+
+std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
+  std::vector<Vec2> out(n);
+  for (Vec2& c : out) {
+    // Rng::uniform, not std::uniform_real_distribution, whose algorithm the standard leaves to
+    // the library: the same seed gives the same candidates with any library.
+    c = p + from_angle(2.0 * std::numbers::pi * rng.uniform()) * step;
+  }
+  return out;
+}
+
+std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
+                                       const BfoParams& params, const Scale& scale) {
+  const Vec2 p = obs.pose.position;
+  auto cost = [&](Vec2 x) { return bfo_cost(x, obs, params); };
+  const double j_here = cost(p);
+  const double d_here = distance(p, obs.goal);
+  const double keep = obs.robot_radius + params.margin;
+  // All the way to a candidate the body must keep half the margin, or at least not come closer
+  // than it is now (a moving obstacle may have come closer than the margin). The whole segment,
+  // not a sample of it: a corner between samples is where a small margin is lost.
+  const double keep_mid = std::min(obs.robot_radius + 0.5 * params.margin, clearance_of(p, obs));
+  // Only obstacles within reach of the candidate circle can make a candidate unsafe.
+  thread_local std::vector<std::pair<const SensedObstacle*, double>> near;
+  near.clear();
+  for (const SensedObstacle& o : obs.obstacles) {
+    const double extra = moving_allowance(o, scale);
+    if (o.surface.distance < params.step + keep + extra) near.emplace_back(&o, extra);
+  }
+  std::vector<ScoredCandidate> out;
+  out.reserve(candidates.size());
+  for (Vec2 c : candidates) {
+    ScoredCandidate s{c, cost(c) - j_here, distance(c, obs.goal) - d_here, true};
+    for (const auto& [o, extra] : near) {
+      if (surface_distance(*o, c) < keep + extra || swept_surface_distance(*o, p, c) < keep_mid + extra) {
+        s.safe = false;
+        break;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored) {
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < scored.size(); ++i) {
+    const ScoredCandidate& s = scored[i];
+    if (!s.safe || !(s.e_j <= 0.0) || !(s.e_d < 0.0)) continue;
+    if (!best || s.e_d < scored[*best].e_d) best = i;
+  }
+  return best;
+}
+
+bool blocked_by_moving(const Observation& obs, double step, double margin, const Scale& scale) {
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (is_moving(o) && o.surface.distance < obs.robot_radius + step + margin + scale.body()) return true;
+  }
+  return false;
+}
+
+std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, const Scale& scale, Rng& rng) {
+  const auto candidates =
+      bfo_candidates(obs.pose.position, params.step, static_cast<std::size_t>(params.bacteria), rng);
+  const auto scored = bfo_score(candidates, obs, params, scale);
+  const auto best = bfo_select(scored);
+  if (!best) return std::nullopt;
+  return scored[*best].point;
+}
+
+Forager::Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale)
+    : params_(params), rng_(seed), scale_(scale) {}
+
+void Forager::reset() {
+  target_.reset();
+  empty_attempts_ = 0;
+  blocked_since_ = -1.0;
+}
+
+PlanStep Forager::step(const Observation& obs, bool& trapped) {
+  return step(obs, trapped, [&](Rng& rng) { return bfo_forage(obs, params_, scale_, rng); });
+}
+
+PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& choose) {
+  const BfoParams& params = params_;
+  const Vec2 p = obs.pose.position;
+  trapped = false;
+  PlanStep out;
+  out.mode = "forage";
+  // Keep the target while it is ahead, not yet within half a step, and still clear (a moving
+  // obstacle may have come onto it). Half a step further than it was chosen means the robot has
+  // been moved off its way (turning towards it moves it a little, which is not that): plan anew
+  // from where it is.
+  // A target that has fallen behind the robot (it drove past, faster than it could turn) is
+  // given up too: circling round it would only orbit it.
+  const double to_target = target_ ? distance(p, *target_) : 0.0;
+  const bool ahead =
+      target_ && std::abs(wrap_angle(angle_of(*target_ - p) - obs.pose.yaw)) < 0.5 * std::numbers::pi;
+  if (target_ && ahead && to_target > 0.5 * params.step && to_target <= 1.5 * params.step &&
+      clearance_of(*target_, obs) >= obs.robot_radius + params.margin) {
+    out.target = *target_;
+    return out;
+  }
+  target_ = choose(rng_);
+  if (target_) {
+    empty_attempts_ = 0;
+    blocked_since_ = -1.0;
+    out.target = *target_;
+    return out;
+  }
+  // Nothing admissible: hold still. A moving obstacle in the way may clear; a static trap will not.
+  out.target = p;
+  out.mode = "hold";
+  if (blocked_by_moving(obs, params.step, params.margin, scale_)) {
+    // Waiting is no place to be hit: what moves towards the robot is given way to.
+    if (auto away = evade(obs, params.step, 0.5 * params.margin + 0.1 * obs.robot_radius, scale_)) {
+      target_.reset();
+      out.target = *away;
+      out.mode = "evade";
+      return out;
+    }
+    if (blocked_since_ < 0.0) blocked_since_ = obs.t;
+    if (obs.t - blocked_since_ < params.wait_time) {
+      out.mode = "wait";
+      return out;
+    }
+  }
+  if (++empty_attempts_ >= static_cast<int>(params.patience)) {
+    trapped = true;
+    reset();
+  }
+  return out;
+}
+
+BfoPlanner::BfoPlanner(const BfoParams& params, const PlannerContext& context)
+    : forager_(params, context.seed, context.scale), scale_(context.scale), guard_(context.scale) {}
+
+PlanStep BfoPlanner::step(const Observation& obs) {
+  bool trapped = false;
+  PlanStep out = forager_.step(obs, trapped);
+  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
+  if (trapped) {
+    out.status = PlanStatus::Stuck;
+    out.local_minimum = true;
+    out.mode = "stuck";
+  }
+  return out;
+}
+
+}  // namespace forage
