@@ -11,10 +11,8 @@
 #include <memory>
 #include <vector>
 
-#include "forage/planning/planner.hpp"
-#include "forage/robot/diff_drive.hpp"
-#include "forage/robot/tracking_controller.hpp"
 #include "forage/sim/executor.hpp"
+#include "forage/sim/robot_step.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/swarm/board.hpp"
 #include "forage/world/scenario.hpp"
@@ -53,21 +51,14 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
 
  private:
-  struct Agent;
-
-  void sense(std::size_t i, std::vector<SensedObstacle>& out) const;
-  void plan(std::size_t i);
-  void advance(std::size_t i);
   void rebuild_robot_index();
 
   Scenario scenario_;
   World world_;
   std::unique_ptr<VirtualObstacleBoard> board_;
-  std::vector<Agent> agents_;
+  std::vector<RobotAgent> agents_;
   SimOptions options_;
-  std::vector<Shape> robot_discs_;  // each robot's body at t, what the others sense
-  std::vector<std::uint32_t> running_;  // indices of the running robots, item k of robot_index_
-  GridIndex robot_index_;               // running robots' bodies at t
+  RobotBodies bodies_;  // each robot's body at t, what the others sense; bodies_.running: the running robots
   std::array<Shape, 4> boundary_;   // 1 m deep slabs just outside the bounds, sensed as walls
   Trace trace_;
   double t_ = 0.0;
