@@ -49,11 +49,36 @@ target_link_libraries(forage_io PUBLIC forage_core PRIVATE yaml-cpp nlohmann_jso
                       PkgConfig::CAIRO TBB::tbb $<BUILD_INTERFACE:forage_warnings>)
 set_target_properties(forage_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
 
+# --- dds: one process a robot, and a recorder, over Eclipse Cyclone DDS (docs/dds.md). Its own
+# target: neither the core nor io links Cyclone.
+find_package(CycloneDDS QUIET)
+option(FORAGE_DDS "Build forage agent and forage swarm over Cyclone DDS" ${CycloneDDS_FOUND})
+if(FORAGE_DDS)
+  find_package(CycloneDDS REQUIRED)
+  enable_language(C)  # idlc writes the types' descriptors in C
+  idlc_generate(TARGET forage_msgs FILES ${PROJECT_SOURCE_DIR}/idl/forage_msgs.idl)
+  file(GLOB FORAGE_DDS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dds/*.cpp)
+  add_library(forage_dds ${FORAGE_DDS_SOURCES})
+  add_library(forage::dds ALIAS forage_dds)
+  target_link_libraries(forage_dds PUBLIC forage_core PRIVATE forage_msgs CycloneDDS::ddsc
+                        $<BUILD_INTERFACE:forage_warnings>)
+  set_target_properties(forage_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 if(FORAGE_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   file(GLOB FORAGE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/forage/*.cpp)
+  if(FORAGE_DDS)
+    file(GLOB FORAGE_APP_DDS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/forage/dds/*.cpp)
+    list(APPEND FORAGE_APP_SOURCES ${FORAGE_APP_DDS_SOURCES})
+  endif()
   add_executable(forage ${FORAGE_APP_SOURCES})
   target_link_libraries(forage PRIVATE forage_io fmt::fmt CLI11::CLI11 forage_warnings)
+  if(FORAGE_DDS)
+    target_link_libraries(forage PRIVATE forage_dds)
+    target_compile_definitions(forage PRIVATE FORAGE_HAVE_DDS)
+    target_include_directories(forage PRIVATE ${PROJECT_SOURCE_DIR}/apps/forage)
+  endif()
   set_target_properties(forage PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
 

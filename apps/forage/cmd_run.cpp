@@ -19,11 +19,8 @@ namespace {
 struct RunOptions {
   std::string scenario;
   bool out_given = false;  ///< --out was on the command line, maybe as ""
-  std::string planner;
-  std::uint64_t seed = 0;
+  ScenarioOverrides overrides;
   std::string out;
-  std::string share;
-  std::vector<std::string> params;  // KEY=VALUE
 };
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -33,31 +30,9 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-int run(const RunOptions& opt, bool seed_given) {
-  const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
-  Scenario scenario = io::parse_scenario(text, opt.scenario);
-  // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
-  std::vector<std::pair<std::string, double>> overrides;
-  for (const std::string& kv : opt.params) {
-    try {
-      const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
-      overrides.push_back(v.params.at(0));
-    } catch (const InputError& e) {
-      throw UsageError(std::string("--param: ") + e.what());
-    }
-  }
-  scenario.planner = apply_planner(scenario.planner, opt.planner, overrides);
-  if (seed_given) scenario.sim.seed = opt.seed;
-  if (!opt.share.empty()) scenario.swarm.share = opt.share == "on";
-  try {
-    validate(scenario);
-  } catch (const InputError& e) {
-    std::string where = e.field() == "planner.name" ? "--planner" : e.field();
-    for (const auto& [key, value] : overrides) {
-      if (e.field() == "planner." + key) where = "--param " + key;
-    }
-    throw io::ScenarioError(opt.scenario, where, 0, 0, e.what());
-  }
+int run(const RunOptions& opt) {
+  std::string text;
+  const Scenario scenario = load_scenario(opt.scenario, opt.overrides, text);
 
   // The scenario's name chooses only a directory under out/, never a path.
   const std::filesystem::path out = !opt.out_given
@@ -71,33 +46,68 @@ int run(const RunOptions& opt, bool seed_given) {
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
   io::write_run_directory(run_dir, text, scenario, trace, summary);
 
-  std::string outcome;
-  for (const auto& r : summary.robots) {
-    outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
-  }
-  fmt::print("{} [{} seed {}]: {} -> {}\n", scenario.name, scenario.planner.name, scenario.sim.seed, outcome,
-             out.string());
+  print_outcome(scenario, summary, out.string());
   return kExitOk;
 }
 
 }  // namespace
 
+void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out) {
+  std::string outcome;
+  for (const auto& r : summary.robots) {
+    outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
+  }
+  fmt::print("{} [{} seed {}]: {} -> {}\n", scenario.name, scenario.planner.name, scenario.sim.seed, outcome, out);
+}
+
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& opt, std::string& text) {
+  text = io::read_text_file(path, io::kMaxScenarioBytes);
+  Scenario scenario = io::parse_scenario(text, path);
+  // Another planner's parameters do not apply: it runs with its defaults, then the overrides.
+  std::vector<std::pair<std::string, double>> overrides;
+  for (const std::string& kv : opt.params) {
+    try {
+      const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
+      overrides.push_back(v.params.at(0));
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--param: ") + e.what());
+    }
+  }
+  scenario.planner = apply_planner(scenario.planner, opt.planner, overrides);
+  if (opt.seed) scenario.sim.seed = *opt.seed;
+  if (!opt.share.empty()) scenario.swarm.share = opt.share == "on";
+  try {
+    validate(scenario);
+  } catch (const InputError& e) {
+    std::string where = e.field() == "planner.name" ? "--planner" : e.field();
+    for (const auto& [key, value] : overrides) {
+      if (e.field() == "planner." + key) where = "--param " + key;
+    }
+    throw io::ScenarioError(path, where, 0, 0, e.what());
+  }
+  return scenario;
+}
+
+void add_override_options(CLI::App* cmd, ScenarioOverrides& opt) {
+  std::string planners;
+  for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
+  cmd->add_option("--planner", opt.planner, "Planner, overriding the file: " + planners);
+  cmd->add_option("--seed", opt.seed, "Random seed, overriding the file")->check(seed_validator());
+  cmd->add_option("--param", opt.params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
+  cmd->add_option("--share", opt.share, "Share virtual obstacles: on|off, overriding the file")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
 Action add_run_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one scenario and write its results");
   cmd->add_option("scenario", opt->scenario, "Scenario file (YAML)")->required();
-  std::string planners;
-  for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
-  cmd->add_option("--planner", opt->planner, "Planner, overriding the file: " + planners);
-  cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(seed_validator());
-  cmd->add_option("--param", opt->params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
+  add_override_options(cmd, opt->overrides);
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
-  cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
-      ->check(CLI::IsMember({"on", "off"}));
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;
-    return run(*opt, cmd->count("--seed") > 0);
+    return run(*opt);
   };
 }
 

@@ -7,8 +7,13 @@
 #include <charconv>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <system_error>
+#include <vector>
+
+#include "forage/metrics/metrics.hpp"
+#include "forage/world/scenario.hpp"
 
 namespace forage::cli {
 
@@ -38,6 +43,21 @@ inline CLI::Validator seed_validator() {
 
 using Action = std::function<int()>;
 
+/// What a command may change of a scenario file.
+struct ScenarioOverrides {
+  std::string planner;
+  std::optional<std::uint64_t> seed;
+  std::string share;                // "", on, off
+  std::vector<std::string> params;  // KEY=VALUE
+};
+/// --planner, --seed, --param, --share.
+void add_override_options(CLI::App* cmd, ScenarioOverrides& opt);
+/// Reads a scenario file into text, applies the overrides and validates it; bad input throws
+/// io::ScenarioError or UsageError.
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& opt, std::string& text);
+/// The line a finished run prints: every robot's outcome and where the run directory is.
+void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out);
+
 Action add_run_command(CLI::App& app);
 Action add_validate_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
@@ -45,5 +65,9 @@ Action add_bench_command(CLI::App& app);
 Action add_bench_merge_command(CLI::App& app);
 Action add_generate_command(CLI::App& app);
 Action add_params_command(CLI::App& app);
+#ifdef FORAGE_HAVE_DDS
+Action add_agent_command(CLI::App& app);  // dds/cmd_agent.cpp
+Action add_swarm_command(CLI::App& app);  // dds/cmd_swarm.cpp
+#endif
 
 }  // namespace forage::cli

@@ -19,7 +19,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Action> actions = {add_run_command(app), add_validate_command(app), add_plot_command(app),
                                        add_bench_command(app), add_bench_merge_command(app),
-                                       add_generate_command(app), add_params_command(app)};
+                                       add_generate_command(app), add_params_command(app),
+#ifdef FORAGE_HAVE_DDS
+                                       add_agent_command(app), add_swarm_command(app)
+#endif
+  };
 
   try {
     app.parse(argc, argv);

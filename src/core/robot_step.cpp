@@ -20,16 +20,27 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
 
 }  // namespace
 
-RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i) {
+RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i, bool with_planner) {
   RobotAgent a;
   a.goal = scenario.goal_of(i);
   a.state.pose = {scenario.robots[i].start, wrap_angle(scenario.yaw_of(i))};
+  if (!with_planner) return a;
   const PlannerContext context{.robot_index = static_cast<std::uint32_t>(i),
                                .scale = scale_of(scenario),
                                .seed = mix_seed(scenario.sim.seed, i),
                                .bounds = scenario.bounds};
   a.planner = make_planner(scenario.planner, context);
   return a;
+}
+
+RobotTrace start_trace(const Scenario& scenario, const World& world, const RobotAgent& a, std::size_t i) {
+  RobotTrace rt;
+  rt.name = scenario.robots[i].name;
+  rt.goal = a.goal;
+  rt.samples.push_back({0.0, a.state.pose, 0.0, 0.0, "start"});
+  rt.last_sample = rt.samples.back();
+  rt.min_clearance = world.clearance(a.state.pose.position, scenario.sensor.range, 0.0) - scenario.robot.radius;
+  return rt;
 }
 
 std::array<Shape, 4> boundary_slabs(const Aabb& b) {

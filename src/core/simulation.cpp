@@ -31,15 +31,9 @@ Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> 
   agents_.reserve(n);
   trace_.robots.resize(n);
   bodies_ = RobotBodies(n);
-  const double horizon = scenario_.sensor.range;
   for (std::size_t i = 0; i < n; ++i) {
-    RobotAgent& a = agents_.emplace_back(make_robot_agent(scenario_, i));
-    RobotTrace& rt = trace_.robots[i];
-    rt.name = scenario_.robots[i].name;
-    rt.goal = a.goal;
-    rt.samples.push_back({0.0, a.state.pose, 0.0, 0.0, "start"});
-    rt.last_sample = rt.samples.back();
-    rt.min_clearance = world_.clearance(a.state.pose.position, horizon, 0.0) - scenario_.robot.radius;
+    const RobotAgent& a = agents_.emplace_back(make_robot_agent(scenario_, i));
+    trace_.robots[i] = start_trace(scenario_, world_, a, i);
     bodies_.discs[i] = Circle{a.state.pose.position, scenario_.robot.radius};
   }
   rebuild_robot_index();

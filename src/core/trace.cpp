@@ -10,6 +10,7 @@ std::string_view to_string(RobotStatus status) {
     case RobotStatus::Collided: return "collided";
     case RobotStatus::Timeout: return "timeout";
     case RobotStatus::Unreachable: return "unreachable";
+    case RobotStatus::Lost: return "lost";
   }
   return "unknown";
 }

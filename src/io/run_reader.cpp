@@ -15,9 +15,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array<RobotStatus, 6> kStatuses = {RobotStatus::Running, RobotStatus::Reached,
+constexpr std::array<RobotStatus, 7> kStatuses = {RobotStatus::Running, RobotStatus::Reached,
                                                   RobotStatus::Stuck,   RobotStatus::Collided,
-                                                  RobotStatus::Timeout, RobotStatus::Unreachable};
+                                                  RobotStatus::Timeout, RobotStatus::Unreachable,
+                                                  RobotStatus::Lost};
 
 /// A JSON object being read, with its key path, so that a message names what is wrong.
 struct JsonReader {

@@ -76,6 +76,10 @@ void write_summary_json(std::ostream& out, const RunSummary& summary) {
                    {"robot", summary.robots.at(v.robot).name},
                    {"t", round6(v.t)}});
   }
+  if (summary.dds_dropped) {
+    auto& d = j["dds_dropped"] = nlohmann::ordered_json::object();
+    for (const auto& [reason, count] : *summary.dds_dropped) d[reason] = count;
+  }
   j["cpu_seconds"] = round6(summary.cpu_seconds);
   out << j.dump(2) << '\n';
 }

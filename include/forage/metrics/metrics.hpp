@@ -1,6 +1,8 @@
 #pragma once
 // Free functions over a trace: what a run achieved, per robot.
 
+#include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct RunSummary {
   std::vector<RobotSummary> robots;
   std::vector<VirtualObstacle> virtual_obstacles;
   double cpu_seconds = 0.0;
+  /// A run over DDS (dds/swarm.hpp): the received samples the recorder dropped, by reason;
+  /// none for an in-process run.
+  std::optional<std::map<std::string, std::uint64_t>> dds_dropped;
 };
 
 /// The summary of a run: per robot its outcome and the measures the trace counted over every tick.

@@ -41,8 +41,12 @@ struct RobotAgent {
   Vec2 velocity() const { return from_angle(state.pose.yaw) * state.linear_speed(); }
 };
 
-/// Robot i of a validated scenario at its start, with its planner seeded from (sim.seed, i).
-RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i);
+/// Robot i of a validated scenario at its start, with its planner seeded from (sim.seed, i), or
+/// without one where only its outcome is followed.
+RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i, bool with_planner = true);
+
+/// Robot i's trace before the first tick: its name, goal, start sample and clearance there.
+RobotTrace start_trace(const Scenario& scenario, const World& world, const RobotAgent& a, std::size_t i);
 
 /// The arena's edges as 1 m deep slabs just outside the bounds (-y, +x, +y, -x), sensed as walls.
 std::array<Shape, 4> boundary_slabs(const Aabb& bounds);

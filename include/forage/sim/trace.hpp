@@ -11,7 +11,8 @@
 
 namespace forage {
 
-enum class RobotStatus : std::uint8_t { Running, Reached, Stuck, Collided, Timeout, Unreachable };
+/// Lost: a robot of a distributed run whose agent fell silent (dds/agent.hpp); never in-process.
+enum class RobotStatus : std::uint8_t { Running, Reached, Stuck, Collided, Timeout, Unreachable, Lost };
 
 std::string_view to_string(RobotStatus status);
 

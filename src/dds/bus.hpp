@@ -1,0 +1,157 @@
+#pragma once
+// forage's topics over Cyclone DDS (C API), wrapped so that the rest sees C++ values only. Every
+// received sample is checked before anyone sees it (SampleGuard); the ones that fail are
+// dropped and counted by reason. docs/dds.md lists the topics, types and QoS.
+
+#include <dds/dds.h>
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "forage/planning/planner.hpp"
+#include "forage/sim/trace.hpp"
+#include "forage/world/scenario.hpp"
+
+namespace forage::dds {
+
+/// A DDS entity, deleted (with its children) on destruction.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t e);
+  ~Entity();
+  Entity(Entity&& o) noexcept : e_(o.e_) { o.e_ = 0; }
+  Entity& operator=(Entity&& o) noexcept;
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  dds_entity_t get() const { return e_; }
+
+ private:
+  dds_entity_t e_ = 0;
+};
+
+/// A robot's state after a tick, as sent on rt/forage/robot_state.
+struct StateMsg {
+  std::uint32_t robot = 0;
+  std::uint64_t tick = 0;
+  Pose pose;
+  double v_left = 0.0, v_right = 0.0;
+  RobotStatus status = RobotStatus::Running;
+  PlanStatus plan_status = PlanStatus::Moving;
+  bool moved = false, collided = false, local_minimum = false;
+  double clearance = 0.0;
+  std::string mode;
+  std::uint32_t virtual_obstacles = 0, map_cells = 0;
+};
+
+/// Items of one robot at one tick (virtual obstacles or map cells), stamped with robot and t.
+template <class T>
+struct ItemsMsg {
+  std::uint32_t robot = 0;
+  std::uint64_t tick = 0;
+  std::vector<T> items;
+};
+
+struct ClockMsg {
+  std::uint64_t tick = 0;
+  bool stop = false;
+  std::vector<std::uint32_t> lost;
+};
+
+struct StatusMsg {
+  std::uint32_t robot = 0;
+  RobotStatus status = RobotStatus::Running;
+};
+
+/// Limits on what one sender (a DDS writer) may make a receiver handle.
+struct SenderLimits {
+  double per_second_samples = 20'000;  ///< samples of one topic from one writer per second
+  double per_second_items = 2'000'000;   ///< virtual obstacles or map cells from one writer per second
+};
+
+/// Checks samples and counts the dropped ones by reason. A robot name is bound to the DDS
+/// participant that first used it: samples naming it from another participant are dropped.
+class SampleGuard {
+ public:
+  SampleGuard(const Scenario& scenario, SenderLimits limits = {});
+  /// The index of a known robot name, or none (counted).
+  std::optional<std::uint32_t> robot(const char* name);
+  /// False (counted) when the participant of publication `pub` is not the one bound to robot i.
+  bool owner(std::uint32_t i, const dds_guid_t& participant);
+  /// False (counted) when writer pub has sent more than its share this second.
+  bool rate(dds_instance_handle_t pub, std::size_t items);
+  bool state(const StateMsg& s);                  ///< finite, in bounds, plausible speeds
+  bool virtual_obstacle(const VirtualObstacle& v);
+  bool map_cell(const MapCell& c);
+  bool tick(std::uint64_t tick);                  ///< not beyond the scenario's last tick
+  void drop(const std::string& reason, std::uint64_t n = 1) { dropped_[reason] += n; }
+  const std::map<std::string, std::uint64_t>& dropped() const { return dropped_; }
+
+ private:
+  const Scenario& scenario_;
+  SenderLimits limits_;
+  std::unordered_map<std::string, std::uint32_t> names_;
+  std::vector<std::optional<dds_guid_t>> owners_;
+  struct Window {
+    std::chrono::steady_clock::time_point start;
+    double samples = 0, items = 0;
+  };
+  std::unordered_map<dds_instance_handle_t, Window> windows_;
+  Aabb reach_;  // the bounds grown by a step and a body: a collided robot may stop just outside
+  double max_speed_;
+  std::uint64_t max_tick_;
+  std::map<std::string, std::uint64_t> dropped_;
+};
+
+/// One participant with every forage topic, its writers and readers.
+class Bus {
+ public:
+  /// Throws std::runtime_error naming the call when Cyclone DDS cannot start.
+  Bus(const Scenario& scenario, std::uint32_t domain);
+
+  void write(const StateMsg& s, double dt);
+  void write_virtual_obstacles(std::uint32_t robot, std::uint64_t tick, double dt, std::span<const VirtualObstacle> v);
+  void write_map_cells(std::uint32_t robot, std::uint64_t tick, double dt, std::span<const MapCell> c);
+  void write(const ClockMsg& c, double dt);
+  void write(const StatusMsg& s, double t);
+
+  /// Appends the valid samples received since the last call.
+  void take(std::vector<StateMsg>& out);
+  void take(std::vector<ItemsMsg<VirtualObstacle>>& out);
+  void take(std::vector<ItemsMsg<MapCell>>& out);
+  void take(std::vector<ClockMsg>& out);
+  void take(std::vector<StatusMsg>& out);
+
+  /// Waits until any reader has data or `seconds` have passed.
+  void wait(double seconds);
+
+  SampleGuard& guard() { return guard_; }
+  dds_entity_t participant() const { return participant_.get(); }
+  /// The raw writers, for tests that play a hostile sender.
+  dds_entity_t state_writer() const { return state_w_.get(); }
+  dds_entity_t virtual_obstacle_writer() const { return vo_w_.get(); }
+
+ private:
+  bool from_owner(dds_entity_t reader, const dds_sample_info_t& info, std::uint32_t robot);
+
+  const Scenario& scenario_;
+  SampleGuard guard_;
+  Entity participant_;
+  Entity state_t_, vo_t_, cell_t_, clock_t_, status_t_;
+  Entity state_w_, vo_w_, cell_w_, clock_w_, status_w_;
+  Entity state_r_, vo_r_, cell_r_, clock_r_, status_r_;
+  Entity waitset_;
+  std::unordered_map<dds_instance_handle_t, dds_guid_t> participants_;  // of each remote writer
+};
+
+/// Time as builtin_interfaces/Time: whole seconds and nanoseconds.
+std::pair<std::int32_t, std::uint32_t> to_stamp(double t);
+
+}  // namespace forage::dds
