@@ -2,12 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per module directory keeps link times down on a 2-core machine.
-# Every directory under tests/ but support/ is a module; cli needs the forage executable.
+# Every directory under tests/ but support/ is a module; cli needs the forage executable, dds
+# that and the DDS target.
 file(GLOB FORAGE_TEST_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(FORAGE_TEST_MODULES "")
 foreach(dir IN LISTS FORAGE_TEST_DIRS)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND NOT dir STREQUAL "support")
-    if(NOT dir STREQUAL "cli" OR TARGET forage)
+    if((NOT dir STREQUAL "cli" OR TARGET forage) AND (NOT dir STREQUAL "dds" OR (TARGET forage_dds AND TARGET forage)))
       list(APPEND FORAGE_TEST_MODULES ${dir})
     endif()
   endif()

@@ -46,16 +46,16 @@ void pose_qos(Qos& w, Qos& r, std::int32_t reader_depth) {
 }
 
 /// What was learnt: every item counts, and a robot that joins late gets the ones before it.
-void shared_qos(Qos& w, Qos& r, std::int32_t reader_limit) {
+void shared_qos(Qos& w, Qos& r, std::int32_t) {
   for (Qos* q : {&w, &r}) {
     dds_qset_reliability(q->q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
     dds_qset_durability(q->q, DDS_DURABILITY_TRANSIENT_LOCAL);
   }
   dds_qset_history(w.q, DDS_HISTORY_KEEP_ALL, 0);
-  // A full reader refuses samples and the writer's reliability protocol sends them again later:
-  // a flood from one writer slows that writer down, it does not grow the reader's memory.
+  // No resource limit: a full keep-all reader would hold back every writer's samples, the
+  // honest ones too. What a reader holds is bounded by the gates (every writer's rate) times the
+  // time between two takes, tens of milliseconds.
   dds_qset_history(r.q, DDS_HISTORY_KEEP_ALL, 0);
-  dds_qset_resource_limits(r.q, reader_limit, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
 }
 
 /// The clock and the statuses: the latest counts, and a late joiner needs it.
@@ -103,6 +103,27 @@ void take_all(dds_entity_t reader, F&& f) {
   }
 }
 
+/// The gate of a topic as its Cyclone filter: name and item count read from the sample.
+template <class T>
+bool gate_filter(const void* sample, const dds_sample_info_t* info, void* arg) {
+  const T& m = *static_cast<const T*>(sample);
+  std::size_t items = 1;
+  const char* robot = nullptr;
+  if constexpr (requires { m.items; }) items = m.items._length;
+  if constexpr (requires { m.cells; }) items = m.cells._length;
+  if constexpr (requires { m.robot; }) robot = m.robot;
+  return static_cast<Gate*>(arg)->admit(robot, info->publication_handle, items);
+}
+
+template <class T>
+void set_gate(dds_entity_t topic, Gate& gate) {
+  dds_topic_filter filter{};
+  filter.mode = DDS_TOPIC_FILTER_SAMPLE_SAMPLEINFO_ARG;
+  filter.f.sample_sampleinfo_arg = &gate_filter<T>;
+  filter.arg = &gate;
+  check(dds_set_topic_filter_extended(topic, &filter), "set topic filter");
+}
+
 }  // namespace
 
 std::pair<std::int32_t, std::uint32_t> to_stamp(double t) {
@@ -129,8 +150,7 @@ Entity& Entity::operator=(Entity&& o) noexcept {
   return *this;
 }
 
-SampleGuard::SampleGuard(const Scenario& scenario, SenderLimits limits)
-    : scenario_(scenario), limits_(limits), owners_(scenario.robots.size()) {
+SampleGuard::SampleGuard(const Scenario& scenario) : scenario_(scenario), owners_(scenario.robots.size()) {
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) names_[scenario.robots[i].name] = static_cast<std::uint32_t>(i);
   const double step = scenario.robot.max_wheel_speed * scenario.sim.dt;
   reach_ = inflated(scenario.bounds, step + scenario.robot.radius);
@@ -155,16 +175,22 @@ bool SampleGuard::owner(std::uint32_t i, const dds_guid_t& participant) {
   return false;
 }
 
-bool SampleGuard::rate(dds_instance_handle_t pub, std::size_t items) {
+bool Gate::admit(const char* robot, dds_instance_handle_t writer, std::size_t items) {
+  // An empty name is the clock's: the recorder's, not a robot's.
+  if (robot != nullptr && !names_.contains(robot)) {
+    ++unknown_;
+    return false;
+  }
   const auto now = std::chrono::steady_clock::now();
-  // A writer that went away leaves its window; writers are few, but bound the table anyway.
+  const std::lock_guard lock(mutex_);
+  // Writers that went away leave their windows; writers are few, but bound the table anyway.
   if (windows_.size() > 4096) windows_.clear();
-  Window& w = windows_[pub];
+  Window& w = windows_[writer];
   if (now - w.start > std::chrono::seconds(1)) w = {now, 0, 0};
   w.samples += 1;
   w.items += static_cast<double>(items);
-  if (w.samples <= limits_.per_second_samples && w.items <= limits_.per_second_items) return true;
-  drop("rate_limited");
+  if (w.samples <= limits_.samples && w.items <= limits_.items) return true;
+  ++limited_;
   return false;
 }
 
@@ -212,7 +238,14 @@ bool SampleGuard::map_cell(const MapCell& c) {
   return true;
 }
 
-Bus::Bus(const Scenario& scenario, std::uint32_t domain) : scenario_(scenario), guard_(scenario) {
+Bus::Bus(const Scenario& scenario, std::uint32_t domain)
+    : scenario_(scenario),
+      guard_(scenario),
+      state_gate_(guard_.names(), {}),
+      vo_gate_(guard_.names(), {}),
+      cell_gate_(guard_.names(), {.samples = 2'000, .items = 2'000'000}),
+      clock_gate_(guard_.names(), {}),
+      status_gate_(guard_.names(), {.samples = 100, .items = 100}) {
   {
     // A killed agent's readers are forgotten when its lease expires; until then reliable writers
     // keep data for it. Two seconds, not Cyclone's ten, so that a SIGKILL costs the others little.
@@ -232,6 +265,11 @@ Bus::Bus(const Scenario& scenario, std::uint32_t domain) : scenario_(scenario), 
                           "create topic clock"));
   status_t_ = Entity(check(dds_create_topic(p, &forage_msgs_msg_dds__RobotStatus__desc, "rt/forage/robot_status",
                                             nullptr, nullptr), "create topic robot_status"));
+  set_gate<StateT>(state_t_.get(), state_gate_);
+  set_gate<VosT>(vo_t_.get(), vo_gate_);
+  set_gate<CellsT>(cell_t_.get(), cell_gate_);
+  set_gate<ClockT>(clock_t_.get(), clock_gate_);
+  set_gate<StatusT>(status_t_.get(), status_gate_);
   const auto robots = static_cast<std::int32_t>(std::min<std::size_t>(scenario.robots.size(), 10'000));
   auto endpoints = [&](Entity& topic, Entity& w, Entity& r, auto set_qos, std::int32_t depth, const char* name) {
     Qos wq, rq;
@@ -349,9 +387,8 @@ bool Bus::from_owner(dds_entity_t reader, const dds_sample_info_t& info, std::ui
 
 void Bus::take(std::vector<StateMsg>& out) {
   take_all<StateT>(state_r_.get(), [&](const StateT& m, const dds_sample_info_t& info) {
-    if (!guard_.rate(info.publication_handle, 1)) return;
     const auto robot = guard_.robot(m.robot);
-    if (!robot || !from_owner(state_r_.get(), info, *robot)) return;
+    if (!robot) return;
     StateMsg s{.robot = *robot,
                .tick = m.tick,
                .pose = {{m.x, m.y}, m.yaw},
@@ -366,16 +403,16 @@ void Bus::take(std::vector<StateMsg>& out) {
                .mode = m.mode,
                .virtual_obstacles = m.virtual_obstacles,
                .map_cells = m.map_cells};
-    if (guard_.state(s)) out.push_back(std::move(s));
+    // Checked before its sender is: a sample that is not valid binds no name to anyone.
+    if (guard_.state(s) && from_owner(state_r_.get(), info, *robot)) out.push_back(std::move(s));
   });
 }
 
 void Bus::take(std::vector<ItemsMsg<VirtualObstacle>>& out) {
   take_all<VosT>(vo_r_.get(), [&](const VosT& m, const dds_sample_info_t& info) {
-    if (!guard_.rate(info.publication_handle, m.items._length)) return;
     const auto robot = guard_.robot(m.robot);
-    if (!robot || !from_owner(vo_r_.get(), info, *robot) || !guard_.tick(m.tick)) return;
-    ItemsMsg<VirtualObstacle> msg{*robot, m.tick, {}};
+    if (!robot || !guard_.tick(m.tick)) return;
+    ItemsMsg<VirtualObstacle> msg{*robot, m.tick, {}, 1e-9 * static_cast<double>(dds_time() - info.source_timestamp)};
     const double t = static_cast<double>(m.tick) * scenario_.sim.dt;
     for (std::uint32_t k = 0; k < m.items._length; ++k) {
       const auto& v = m.items._buffer[k];
@@ -383,16 +420,15 @@ void Bus::take(std::vector<ItemsMsg<VirtualObstacle>>& out) {
       if (!guard_.virtual_obstacle(vo)) return;  // one bad item discredits its sample
       msg.items.push_back(vo);
     }
-    out.push_back(std::move(msg));
+    if (from_owner(vo_r_.get(), info, *robot)) out.push_back(std::move(msg));
   });
 }
 
 void Bus::take(std::vector<ItemsMsg<MapCell>>& out) {
   take_all<CellsT>(cell_r_.get(), [&](const CellsT& m, const dds_sample_info_t& info) {
-    if (!guard_.rate(info.publication_handle, m.cells._length)) return;
     const auto robot = guard_.robot(m.robot);
-    if (!robot || !from_owner(cell_r_.get(), info, *robot) || !guard_.tick(m.tick)) return;
-    ItemsMsg<MapCell> msg{*robot, m.tick, {}};
+    if (!robot || !guard_.tick(m.tick)) return;
+    ItemsMsg<MapCell> msg{*robot, m.tick, {}, 1e-9 * static_cast<double>(dds_time() - info.source_timestamp)};
     const double t = static_cast<double>(m.tick) * scenario_.sim.dt;
     for (std::uint32_t k = 0; k < m.cells._length; ++k) {
       const auto& c = m.cells._buffer[k];
@@ -400,13 +436,13 @@ void Bus::take(std::vector<ItemsMsg<MapCell>>& out) {
       if (!guard_.map_cell(cell)) return;
       msg.items.push_back(cell);
     }
-    out.push_back(std::move(msg));
+    if (from_owner(cell_r_.get(), info, *robot)) out.push_back(std::move(msg));
   });
 }
 
 void Bus::take(std::vector<ClockMsg>& out) {
-  take_all<ClockT>(clock_r_.get(), [&](const ClockT& m, const dds_sample_info_t& info) {
-    if (!guard_.rate(info.publication_handle, 1) || !guard_.tick(m.tick)) return;
+  take_all<ClockT>(clock_r_.get(), [&](const ClockT& m, const dds_sample_info_t&) {
+    if (!guard_.tick(m.tick)) return;
     ClockMsg c{m.tick, m.stop, {}};
     for (std::uint32_t k = 0; k < m.lost._length; ++k) {
       char name[65];
@@ -419,8 +455,7 @@ void Bus::take(std::vector<ClockMsg>& out) {
 }
 
 void Bus::take(std::vector<StatusMsg>& out) {
-  take_all<StatusT>(status_r_.get(), [&](const StatusT& m, const dds_sample_info_t& info) {
-    if (!guard_.rate(info.publication_handle, 1)) return;
+  take_all<StatusT>(status_r_.get(), [&](const StatusT& m, const dds_sample_info_t&) {
     const auto robot = guard_.robot(m.robot);
     if (!robot) return;
     for (int s = 0; s <= static_cast<int>(RobotStatus::Lost); ++s) {
@@ -431,6 +466,15 @@ void Bus::take(std::vector<StatusMsg>& out) {
     }
     guard_.drop("out_of_bounds");
   });
+}
+
+std::map<std::string, std::uint64_t> Bus::dropped() const {
+  std::map<std::string, std::uint64_t> out = guard_.dropped();
+  for (const Gate* g : {&state_gate_, &vo_gate_, &cell_gate_, &clock_gate_, &status_gate_}) {
+    if (g->unknown() > 0) out["unknown_robot"] += g->unknown();
+    if (g->limited() > 0) out["rate_limited"] += g->limited();
+  }
+  return out;
 }
 
 void Bus::wait(double seconds) {

@@ -6,9 +6,11 @@
 #include <dds/dds.h>
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -57,6 +59,7 @@ struct ItemsMsg {
   std::uint32_t robot = 0;
   std::uint64_t tick = 0;
   std::vector<T> items;
+  double age = 0.0;  ///< wall time from its writing to its taking [s] (one clock: one machine)
 };
 
 struct ClockMsg {
@@ -70,40 +73,57 @@ struct StatusMsg {
   RobotStatus status = RobotStatus::Running;
 };
 
-/// Limits on what one sender (a DDS writer) may make a receiver handle.
+/// What one sender (a DDS writer) may make a receiver handle on one topic, per second.
 struct SenderLimits {
-  double per_second_samples = 20'000;  ///< samples of one topic from one writer per second
-  double per_second_items = 2'000'000;   ///< virtual obstacles or map cells from one writer per second
+  double samples = 2'000;   ///< samples [1/s]; a lockstep run's agent sends one a tick, and resends
+  double items = 100'000;   ///< virtual obstacles or map cells [1/s]
+};
+
+/// The first check of a sample, in Cyclone's receive path before the reader keeps it (a topic
+/// filter): a known robot name and the sender's rate. A flood from one writer then cannot push
+/// other writers' samples out of a keep-last history or fill a keep-all one. Thread-safe.
+class Gate {
+ public:
+  Gate(const std::unordered_map<std::string, std::uint32_t>& names, SenderLimits limits)
+      : names_(names), limits_(limits) {}
+  bool admit(const char* robot, dds_instance_handle_t writer, std::size_t items);
+  std::uint64_t unknown() const { return unknown_; }
+  std::uint64_t limited() const { return limited_; }
+
+ private:
+  const std::unordered_map<std::string, std::uint32_t>& names_;
+  SenderLimits limits_;
+  struct Window {
+    std::chrono::steady_clock::time_point start;
+    double samples = 0, items = 0;
+  };
+  std::mutex mutex_;
+  std::unordered_map<dds_instance_handle_t, Window> windows_;
+  std::atomic<std::uint64_t> unknown_ = 0, limited_ = 0;
 };
 
 /// Checks samples and counts the dropped ones by reason. A robot name is bound to the DDS
-/// participant that first used it: samples naming it from another participant are dropped.
+/// participant that first sent a valid sample under it: samples naming it from another
+/// participant are dropped.
 class SampleGuard {
  public:
-  SampleGuard(const Scenario& scenario, SenderLimits limits = {});
+  explicit SampleGuard(const Scenario& scenario);
   /// The index of a known robot name, or none (counted).
   std::optional<std::uint32_t> robot(const char* name);
-  /// False (counted) when the participant of publication `pub` is not the one bound to robot i.
+  /// False (counted) when participant is not the one bound to robot i.
   bool owner(std::uint32_t i, const dds_guid_t& participant);
-  /// False (counted) when writer pub has sent more than its share this second.
-  bool rate(dds_instance_handle_t pub, std::size_t items);
   bool state(const StateMsg& s);                  ///< finite, in bounds, plausible speeds
   bool virtual_obstacle(const VirtualObstacle& v);
   bool map_cell(const MapCell& c);
   bool tick(std::uint64_t tick);                  ///< not beyond the scenario's last tick
   void drop(const std::string& reason, std::uint64_t n = 1) { dropped_[reason] += n; }
   const std::map<std::string, std::uint64_t>& dropped() const { return dropped_; }
+  const std::unordered_map<std::string, std::uint32_t>& names() const { return names_; }
 
  private:
   const Scenario& scenario_;
-  SenderLimits limits_;
   std::unordered_map<std::string, std::uint32_t> names_;
   std::vector<std::optional<dds_guid_t>> owners_;
-  struct Window {
-    std::chrono::steady_clock::time_point start;
-    double samples = 0, items = 0;
-  };
-  std::unordered_map<dds_instance_handle_t, Window> windows_;
   Aabb reach_;  // the bounds grown by a step and a body: a collided robot may stop just outside
   double max_speed_;
   std::uint64_t max_tick_;
@@ -133,16 +153,17 @@ class Bus {
   void wait(double seconds);
 
   SampleGuard& guard() { return guard_; }
+  /// Every sample dropped so far, by reason: the guard's and the gates'.
+  std::map<std::string, std::uint64_t> dropped() const;
   dds_entity_t participant() const { return participant_.get(); }
-  /// The raw writers, for tests that play a hostile sender.
-  dds_entity_t state_writer() const { return state_w_.get(); }
-  dds_entity_t virtual_obstacle_writer() const { return vo_w_.get(); }
 
  private:
   bool from_owner(dds_entity_t reader, const dds_sample_info_t& info, std::uint32_t robot);
 
   const Scenario& scenario_;
   SampleGuard guard_;
+  // One a topic, before the participant: Cyclone's threads call them until it is deleted.
+  Gate state_gate_, vo_gate_, cell_gate_, clock_gate_, status_gate_;
   Entity participant_;
   Entity state_t_, vo_t_, cell_t_, clock_t_, status_t_;
   Entity state_w_, vo_w_, cell_w_, clock_w_, status_w_;

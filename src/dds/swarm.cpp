@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 
@@ -30,6 +31,19 @@ std::string_view intern_mode(const std::string& mode) {
   static std::set<std::string> modes;
   if (modes.size() >= 256 && !modes.contains(mode)) return "other";
   return *modes.insert(mode).first;
+}
+
+/// A robot as its state says it is after its tick, before its outcome is decided.
+void apply_state(RobotAgent& a, const StateMsg& s) {
+  a.state.pose = s.pose;
+  a.state.v_left = s.v_left;
+  a.state.v_right = s.v_right;
+  a.plan_status = s.plan_status;
+  a.moved = s.moved;
+  a.collided = s.collided;
+  a.local_minimum = s.local_minimum;
+  a.clearance_at_t = s.clearance;
+  a.mode = intern_mode(s.mode);
 }
 
 /// Lockstep: every robot's state and items of the ticks still open, from the bus. Only the
@@ -67,18 +81,9 @@ class TickInbox {
              double radius) {
     for (std::uint32_t j : members) {
       const Slot& s = ticks_[j].at(k);
-      RobotAgent& a = robots[j];
-      a.state.pose = s.state->pose;
-      a.state.v_left = s.state->v_left;
-      a.state.v_right = s.state->v_right;
-      a.plan_status = s.state->plan_status;
-      a.moved = s.state->moved;
-      a.collided = s.state->collided;
-      a.local_minimum = s.state->local_minimum;
-      a.clearance_at_t = s.state->clearance;
-      a.mode = intern_mode(s.state->mode);
-      a.proposed = s.vos;
-      a.mapped = s.cells;
+      apply_state(robots[j], *s.state);
+      robots[j].proposed = s.vos;
+      robots[j].mapped = s.cells;
     }
     for (std::uint32_t i : members) {
       for (std::uint32_t j : members) {
@@ -87,6 +92,15 @@ class TickInbox {
         }
       }
     }
+  }
+
+  /// What is missing of robot j's tick k, for the one line that says why it was lost.
+  std::string missing(std::uint32_t j, std::uint64_t k) const {
+    const auto it = ticks_[j].find(k);
+    if (it == ticks_[j].end() || !it->second.state) return "no state";
+    const Slot& s = it->second;
+    return std::to_string(s.vos.size()) + "/" + std::to_string(s.state->virtual_obstacles) + " virtual obstacles, " +
+           std::to_string(s.cells.size()) + "/" + std::to_string(s.state->map_cells) + " map cells";
   }
 
   /// Tick k is done: its slots and every older one go, and their late samples are stale.
@@ -157,6 +171,16 @@ void share(LocalBoard& board, std::vector<RobotAgent>& robots, std::span<const s
   board.exchange(t, positions, in_world);
 }
 
+/// The recorder gives robot j up: it ends lost where it was last heard of, and everyone is told.
+void mark_lost(Recording& rec, RobotAgent& a, std::uint32_t j, Bus& bus) {
+  RobotTrace& rt = rec.trace.robots[j];
+  rt.status = a.status = RobotStatus::Lost;
+  rt.end_time = rt.last_sample.t;
+  if (rt.samples.back().t != rt.last_sample.t) rt.samples.push_back(rt.last_sample);
+  rec.lost.push_back(rt.name);
+  bus.write(StatusMsg{j, RobotStatus::Lost}, rt.end_time);
+}
+
 StateMsg state_of(const RobotAgent& a, std::uint32_t robot, std::uint64_t tick) {
   return {.robot = robot,
           .tick = tick,
@@ -190,6 +214,7 @@ void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
   TickInbox inbox(n);
 
   StateMsg mine = state_of(me, self, 0);
+  std::optional<StateMsg> previous;
   bus.write(mine, dt);
   auto sent = Clock::now();
   std::uint64_t computed = 0;  // the tick of our latest state
@@ -209,6 +234,9 @@ void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
       inbox.pull(bus);
       if (done()) return true;
       if (seconds_since(sent) > kResend) {
+        // Poses are best-effort. A robot may still wait for our previous tick while we wait for
+        // the next clock (the recorder had it, that robot lost it): both go again.
+        if (previous) bus.write(*previous, dt);
         bus.write(mine, dt);
         sent = Clock::now();
       }
@@ -226,7 +254,22 @@ void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
     auto complete = [&] {
       return std::all_of(members.begin(), members.end(), [&](std::uint32_t j) { return lost[j] || inbox.complete(j, prev); });
     };
-    if (!wait_until(complete)) return;
+    const auto waiting = Clock::now();
+    bool told = false;
+    auto complete_or_tell = [&] {
+      if (complete()) return true;
+      if (!told && seconds_since(waiting) > 0.5 * opt.lost_timeout) {
+        told = true;  // once: a robot about to be lost says what it misses
+        for (std::uint32_t j : members) {
+          if (!lost[j] && !inbox.complete(j, prev)) {
+            std::fprintf(stderr, "forage agent %s: waiting for %s's tick %llu: %s\n", s.robots[self].name.c_str(),
+                         s.robots[j].name.c_str(), static_cast<unsigned long long>(prev), inbox.missing(j, prev).c_str());
+          }
+        }
+      }
+      return false;
+    };
+    if (!wait_until(complete_or_tell)) return;
     std::vector<std::uint32_t> present;
     for (std::uint32_t j : members) {
       if (!lost[j]) present.push_back(j);
@@ -257,6 +300,7 @@ void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
     advance(me, s, world, t_prev);
     bus.write_virtual_obstacles(self, k, dt, me.proposed);
     bus.write_map_cells(self, k, dt, me.mapped);
+    previous = std::move(mine);
     mine = state_of(me, self, k);
     bus.write(mine, dt);
     sent = Clock::now();
@@ -289,12 +333,9 @@ Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
         for (std::uint32_t j : members) {
           if (inbox.complete(j, k)) continue;
           lost[j] = 1;
-          RobotTrace& rt = rec.trace.robots[j];
-          rt.status = robots[j].status = RobotStatus::Lost;
-          rt.end_time = k == 0 ? 0.0 : static_cast<double>(k - 1) * dt;
-          if (rt.samples.back().t != rt.last_sample.t) rt.samples.push_back(rt.last_sample);
-          rec.lost.push_back(rt.name);
-          bus.write(StatusMsg{j, RobotStatus::Lost}, rt.end_time);
+          std::fprintf(stderr, "forage recorder: %s lost at tick %llu: %s\n", s.robots[j].name.c_str(),
+                       static_cast<unsigned long long>(k), inbox.missing(j, k).c_str());
+          mark_lost(rec, robots[j], j, bus);
         }
         break;
       }
@@ -321,7 +362,171 @@ Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
   // The stop is reliable and transient-local, but the agents must still be there to read it.
   const auto t0 = Clock::now();
   while (seconds_since(t0) < 0.5) bus.wait(0.05);
-  rec.dropped = bus.guard().dropped();
+  rec.dropped = bus.dropped();
+  return rec;
+}
+
+/// Wall-clock latencies of shared items from other robots, from writing to taking.
+struct LatencyStats {
+  std::uint64_t count = 0;
+  double sum = 0.0, max = 0.0;
+  void add(double age, std::size_t items) {
+    count += items;
+    sum += age * static_cast<double>(items);
+    max = std::max(max, age);
+  }
+};
+
+/// Realtime: every tick at its wall time, from the newest state of each robot received by then.
+/// A robot is sensed while its agent is heard from within lost_timeout.
+void run_realtime_agent(const Scenario& s, std::uint32_t self, const DdsOptions& opt) {
+  const std::size_t n = s.robots.size();
+  const double dt = s.sim.dt;
+  Bus bus(s, opt.domain);
+  const World world = make_world(s);
+  const auto boundary = boundary_slabs(s.bounds);
+  LocalBoard board(s.swarm, n);
+  std::vector<RobotAgent> robots;
+  for (std::size_t j = 0; j < n; ++j) robots.push_back(make_robot_agent(s, j, j == self));
+  RobotAgent& me = robots[self];
+  std::vector<std::int64_t> newest(n, -1);  // tick of the newest state of each robot
+  std::vector<Clock::time_point> heard(n, Clock::now());
+  RobotBodies bodies(n);
+  LatencyStats latency;
+  std::vector<StateMsg> states;
+  std::vector<ItemsMsg<VirtualObstacle>> vos;
+  std::vector<ItemsMsg<MapCell>> cells;
+  std::vector<ClockMsg> clocks;
+  bool stop = false;
+  auto drain = [&] {
+    states.clear();
+    vos.clear();
+    cells.clear();
+    clocks.clear();
+    bus.take(states);
+    bus.take(vos);
+    bus.take(cells);
+    bus.take(clocks);
+    for (const ClockMsg& c : clocks) stop = stop || c.stop;
+    for (const StateMsg& m : states) {
+      if (m.robot == self || static_cast<std::int64_t>(m.tick) <= newest[m.robot]) continue;
+      newest[m.robot] = static_cast<std::int64_t>(m.tick);
+      heard[m.robot] = Clock::now();
+      apply_state(robots[m.robot], m);
+      robots[m.robot].status = m.status;
+    }
+    // Our own come back too: the board learns them as the others do.
+    for (const auto& m : vos) {
+      if (m.robot != self) latency.add(m.age, m.items.size());
+      board.publish(m.items);
+    }
+    for (const auto& m : cells) board.publish_map(m.items);
+  };
+  const auto start = Clock::now();
+  bus.write(state_of(me, self, 0), dt);
+  for (std::uint64_t tick = 0; me.status == RobotStatus::Running; ++tick) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(static_cast<double>(tick) * dt));
+    // Taking samples as they come keeps the wait a wait: a reader with data wakes the waitset.
+    do {
+      drain();
+      if (stop) return;
+      bus.wait(std::max(0.0, std::chrono::duration<double>(due - Clock::now()).count()));
+    } while (Clock::now() < due);
+    drain();
+    const double t = static_cast<double>(tick) * dt;
+    std::vector<Vec2> positions(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const bool fresh = j == self || (newest[j] >= 0 && seconds_since(heard[j]) <= opt.lost_timeout);
+      bodies.in_world[j] = fresh && robots[j].status == RobotStatus::Running ? 1 : 0;
+      bodies.discs[j] = Circle{robots[j].state.pose.position, s.robot.radius};
+      bodies.velocities[j] = robots[j].velocity();
+      positions[j] = robots[j].state.pose.position;
+    }
+    board.exchange(t, positions, bodies.in_world);
+    bodies.rebuild(s);
+    plan(me, self, s, world, boundary, bodies, board, t);
+    advance(me, s, world, t);
+    for (std::uint32_t j : bodies.running) {
+      if (j != self && bodies_overlap(me.state.pose.position, robots[j].state.pose.position, s.robot.radius)) {
+        me.collided = true;
+      }
+    }
+    me.status = tick_outcome(me, s, t + dt);
+    bus.write_virtual_obstacles(self, tick + 1, dt, me.proposed);
+    bus.write_map_cells(self, tick + 1, dt, me.mapped);
+    bus.write(state_of(me, self, tick + 1), dt);
+  }
+  bus.write(StatusMsg{self, me.status}, 0.0);
+  // Stay until the stop, so that what we published stays available to late readers.
+  const auto ended = Clock::now();
+  while (!stop && seconds_since(ended) < opt.clock_timeout) {
+    bus.wait(0.05);
+    drain();
+  }
+  if (latency.count > 0) {
+    std::fprintf(stderr, "agent %s: %llu virtual obstacles received, latency mean %.3f ms max %.3f ms\n",
+                 s.robots[self].name.c_str(), static_cast<unsigned long long>(latency.count),
+                 1e3 * latency.sum / static_cast<double>(latency.count), 1e3 * latency.max);
+  }
+}
+
+Recording run_realtime_recorder(const Scenario& s, const DdsOptions& opt) {
+  const std::size_t n = s.robots.size();
+  const double dt = s.sim.dt;
+  Bus bus(s, opt.domain);
+  const World world = make_world(s);
+  std::vector<RobotAgent> robots;
+  Recording rec;
+  rec.trace.dt = dt;
+  for (std::size_t j = 0; j < n; ++j) {
+    robots.push_back(make_robot_agent(s, j, false));
+    rec.trace.robots.push_back(start_trace(s, world, robots.back(), j));
+  }
+  std::vector<std::int64_t> newest(n, 0);
+  std::vector<Clock::time_point> heard(n, Clock::now());
+  std::vector<std::uint8_t> joined(n, 0);
+  std::vector<StateMsg> states;
+  std::vector<ItemsMsg<VirtualObstacle>> vos;
+  std::vector<ItemsMsg<MapCell>> cells;
+  auto running = [&] {
+    return std::any_of(robots.begin(), robots.end(), [](const RobotAgent& a) { return a.status == RobotStatus::Running; });
+  };
+  while (running()) {
+    bus.wait(0.05);
+    states.clear();
+    vos.clear();
+    cells.clear();
+    bus.take(states);
+    bus.take(vos);
+    bus.take(cells);
+    std::sort(states.begin(), states.end(), [](const StateMsg& a, const StateMsg& b) { return a.tick < b.tick; });
+    for (const StateMsg& m : states) {
+      RobotAgent& a = robots[m.robot];
+      heard[m.robot] = Clock::now();
+      joined[m.robot] = 1;
+      if (a.status != RobotStatus::Running || static_cast<std::int64_t>(m.tick) <= newest[m.robot]) continue;
+      newest[m.robot] = static_cast<std::int64_t>(m.tick);
+      apply_state(a, m);
+      a.proposed.clear();
+      const double t = static_cast<double>(m.tick) * dt;
+      record_tick(a, m.robot, rec.trace, s, world, t, t - dt, m.tick, 1);
+    }
+    for (const auto& m : vos) {
+      for (const VirtualObstacle& v : m.items) {
+        rec.trace.virtual_obstacles.push_back(v);
+        ++rec.trace.robots[m.robot].virtual_obstacles;
+      }
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const double timeout = joined[j] ? opt.lost_timeout : opt.join_timeout;
+      if (robots[j].status != RobotStatus::Running || seconds_since(heard[j]) <= timeout) continue;
+      mark_lost(rec, robots[j], static_cast<std::uint32_t>(j), bus);
+    }
+  }
+  bus.write(ClockMsg{0, true, {}}, dt);
+  const auto t0 = Clock::now();
+  while (seconds_since(t0) < 0.5) bus.wait(0.05);
+  rec.dropped = bus.dropped();
   return rec;
 }
 
@@ -332,13 +537,13 @@ void run_agent(const Scenario& scenario, std::size_t robot, const DdsOptions& op
   if (options.clock == ClockMode::Lockstep) {
     run_lockstep_agent(scenario, static_cast<std::uint32_t>(robot), options);
   } else {
-    throw std::runtime_error("realtime: not yet");
+    run_realtime_agent(scenario, static_cast<std::uint32_t>(robot), options);
   }
 }
 
 Recording run_recorder(const Scenario& scenario, const DdsOptions& options) {
   if (options.clock == ClockMode::Lockstep) return run_lockstep_recorder(scenario, options);
-  throw std::runtime_error("realtime: not yet");
+  return run_realtime_recorder(scenario, options);
 }
 
 }  // namespace forage::dds

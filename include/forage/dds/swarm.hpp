@@ -28,8 +28,9 @@ struct DdsOptions {
   std::uint32_t domain = 0;  ///< DDS domain id, 0-232; processes see only their own domain
   ClockMode clock = ClockMode::Lockstep;
   /// Wall time without a state from a robot's agent after which the recorder marks the robot
-  /// lost and the others stop sensing it [s], > 0.
-  double lost_timeout = 3.0;
+  /// lost and the others stop sensing it [s], > 0. Long enough that a loaded machine's pauses
+  /// are not taken for a death: a robot lost by mistake changes a lockstep run.
+  double lost_timeout = 10.0;
   /// Wall time the recorder waits for every agent's first state before it starts [s], > 0.
   double join_timeout = 30.0;
   /// Wall time an agent waits for the recorder's clock before it gives up [s], > 0.
