@@ -238,14 +238,13 @@ bool SampleGuard::map_cell(const MapCell& c) {
   return true;
 }
 
-Bus::Bus(const Scenario& scenario, std::uint32_t domain)
+Bus::Bus(const Scenario& scenario, std::uint32_t domain, bool reads_clock)
     : scenario_(scenario),
       guard_(scenario),
       state_gate_(guard_.names(), {}),
       vo_gate_(guard_.names(), {}),
       cell_gate_(guard_.names(), {.samples = 2'000, .items = 2'000'000}),
-      clock_gate_(guard_.names(), {}),
-      status_gate_(guard_.names(), {.samples = 100, .items = 100}) {
+      clock_gate_(guard_.names(), {}) {
   {
     // A killed agent's readers are forgotten when its lease expires; until then reliable writers
     // keep data for it. Two seconds, not Cyclone's ten, so that a SIGKILL costs the others little.
@@ -269,21 +268,21 @@ Bus::Bus(const Scenario& scenario, std::uint32_t domain)
   set_gate<VosT>(vo_t_.get(), vo_gate_);
   set_gate<CellsT>(cell_t_.get(), cell_gate_);
   set_gate<ClockT>(clock_t_.get(), clock_gate_);
-  set_gate<StatusT>(status_t_.get(), status_gate_);
   const auto robots = static_cast<std::int32_t>(std::min<std::size_t>(scenario.robots.size(), 10'000));
-  auto endpoints = [&](Entity& topic, Entity& w, Entity& r, auto set_qos, std::int32_t depth, const char* name) {
+  auto endpoints = [&](Entity& topic, Entity& w, Entity* r, auto set_qos, std::int32_t depth, const char* name) {
     Qos wq, rq;
     set_qos(wq, rq, depth);
     w = Entity(check(dds_create_writer(p, topic.get(), wq.q, nullptr), name));
-    r = Entity(check(dds_create_reader(p, topic.get(), rq.q, nullptr), name));
+    if (r != nullptr) *r = Entity(check(dds_create_reader(p, topic.get(), rq.q, nullptr), name));
   };
-  endpoints(state_t_, state_w_, state_r_, pose_qos, 8 * robots + 64, "robot_state endpoints");
-  endpoints(vo_t_, vo_w_, vo_r_, shared_qos, 4096, "virtual_obstacles endpoints");
-  endpoints(cell_t_, cell_w_, cell_r_, shared_qos, 4096, "map_cells endpoints");
-  endpoints(clock_t_, clock_w_, clock_r_, latest_qos, 1, "clock endpoints");
-  endpoints(status_t_, status_w_, status_r_, latest_qos, robots + 16, "robot_status endpoints");
+  endpoints(state_t_, state_w_, &state_r_, pose_qos, 8 * robots + 64, "robot_state endpoints");
+  endpoints(vo_t_, vo_w_, &vo_r_, shared_qos, 4096, "virtual_obstacles endpoints");
+  endpoints(cell_t_, cell_w_, &cell_r_, shared_qos, 4096, "map_cells endpoints");
+  endpoints(clock_t_, clock_w_, reads_clock ? &clock_r_ : nullptr, latest_qos, 1, "clock endpoints");
+  endpoints(status_t_, status_w_, nullptr, latest_qos, robots + 16, "robot_status endpoints");
   waitset_ = Entity(check(dds_create_waitset(p), "create waitset"));
-  for (const Entity* r : {&state_r_, &vo_r_, &cell_r_, &clock_r_, &status_r_}) {
+  for (const Entity* r : {&state_r_, &vo_r_, &cell_r_, &clock_r_}) {
+    if (r->get() <= 0) continue;
     const dds_entity_t cond = check(dds_create_readcondition(r->get(), DDS_ANY_STATE), "create readcondition");
     check(dds_waitset_attach(waitset_.get(), cond, r->get()), "attach readcondition");
   }
@@ -313,39 +312,38 @@ void Bus::write(const StateMsg& s, double dt) {
   dds_write(state_w_.get(), &m);
 }
 
-void Bus::write_virtual_obstacles(std::uint32_t robot, std::uint64_t tick, double dt,
-                                  std::span<const VirtualObstacle> v) {
-  std::vector<forage_msgs_msg_dds__VirtualObstacle_> buf;
-  for (std::size_t begin = 0; begin < v.size(); begin += kVosPerSample) {
-    const std::size_t end = std::min<std::size_t>(v.size(), begin + kVosPerSample);
+/// Writes items in samples of at most `per_sample`: Msg's sequence `seq` of Wire elements.
+template <class Msg, class Wire, class Item, class Convert>
+void write_chunks(dds_entity_t writer, const std::string& robot, std::uint64_t tick, double dt,
+                  std::span<const Item> items, std::size_t per_sample, auto Msg::*seq, Convert convert) {
+  std::vector<Wire> buf;
+  for (std::size_t begin = 0; begin < items.size(); begin += per_sample) {
+    const std::size_t end = std::min(items.size(), begin + per_sample);
     buf.clear();
-    for (std::size_t k = begin; k < end; ++k) buf.push_back({v[k].center.x, v[k].center.y, v[k].radius});
-    VosT m{};
+    for (std::size_t k = begin; k < end; ++k) buf.push_back(convert(items[k]));
+    Msg m{};
     m.header = header(static_cast<double>(tick) * dt);
-    copy_name(m.robot, sizeof m.robot, scenario_.robots.at(robot).name);
+    copy_name(m.robot, sizeof m.robot, robot);
     m.tick = tick;
-    m.items._length = m.items._maximum = static_cast<std::uint32_t>(buf.size());
-    m.items._buffer = buf.data();
-    m.items._release = false;
-    dds_write(vo_w_.get(), &m);
+    auto& sequence = m.*seq;
+    sequence._length = sequence._maximum = static_cast<std::uint32_t>(buf.size());
+    sequence._buffer = buf.data();
+    sequence._release = false;
+    dds_write(writer, &m);
   }
 }
 
+void Bus::write_virtual_obstacles(std::uint32_t robot, std::uint64_t tick, double dt,
+                                  std::span<const VirtualObstacle> v) {
+  write_chunks<VosT, forage_msgs_msg_dds__VirtualObstacle_>(
+      vo_w_.get(), scenario_.robots.at(robot).name, tick, dt, v, kVosPerSample, &VosT::items,
+      [](const VirtualObstacle& o) { return forage_msgs_msg_dds__VirtualObstacle_{o.center.x, o.center.y, o.radius}; });
+}
+
 void Bus::write_map_cells(std::uint32_t robot, std::uint64_t tick, double dt, std::span<const MapCell> c) {
-  std::vector<forage_msgs_msg_dds__MapCell_> buf;
-  for (std::size_t begin = 0; begin < c.size(); begin += kCellsPerSample) {
-    const std::size_t end = std::min<std::size_t>(c.size(), begin + kCellsPerSample);
-    buf.clear();
-    for (std::size_t k = begin; k < end; ++k) buf.push_back({c[k].ix, c[k].iy, c[k].flags});
-    CellsT m{};
-    m.header = header(static_cast<double>(tick) * dt);
-    copy_name(m.robot, sizeof m.robot, scenario_.robots.at(robot).name);
-    m.tick = tick;
-    m.cells._length = m.cells._maximum = static_cast<std::uint32_t>(buf.size());
-    m.cells._buffer = buf.data();
-    m.cells._release = false;
-    dds_write(cell_w_.get(), &m);
-  }
+  write_chunks<CellsT, forage_msgs_msg_dds__MapCell_>(
+      cell_w_.get(), scenario_.robots.at(robot).name, tick, dt, c, kCellsPerSample, &CellsT::cells,
+      [](const MapCell& m) { return forage_msgs_msg_dds__MapCell_{m.ix, m.iy, m.flags}; });
 }
 
 void Bus::write(const ClockMsg& c, double dt) {
@@ -441,6 +439,7 @@ void Bus::take(std::vector<ItemsMsg<MapCell>>& out) {
 }
 
 void Bus::take(std::vector<ClockMsg>& out) {
+  if (clock_r_.get() <= 0) return;
   take_all<ClockT>(clock_r_.get(), [&](const ClockT& m, const dds_sample_info_t&) {
     if (!guard_.tick(m.tick)) return;
     ClockMsg c{m.tick, m.stop, {}};
@@ -454,23 +453,9 @@ void Bus::take(std::vector<ClockMsg>& out) {
   });
 }
 
-void Bus::take(std::vector<StatusMsg>& out) {
-  take_all<StatusT>(status_r_.get(), [&](const StatusT& m, const dds_sample_info_t&) {
-    const auto robot = guard_.robot(m.robot);
-    if (!robot) return;
-    for (int s = 0; s <= static_cast<int>(RobotStatus::Lost); ++s) {
-      if (to_string(static_cast<RobotStatus>(s)) == m.status) {
-        out.push_back({*robot, static_cast<RobotStatus>(s)});
-        return;
-      }
-    }
-    guard_.drop("out_of_bounds");
-  });
-}
-
 std::map<std::string, std::uint64_t> Bus::dropped() const {
   std::map<std::string, std::uint64_t> out = guard_.dropped();
-  for (const Gate* g : {&state_gate_, &vo_gate_, &cell_gate_, &clock_gate_, &status_gate_}) {
+  for (const Gate* g : {&state_gate_, &vo_gate_, &cell_gate_, &clock_gate_}) {
     if (g->unknown() > 0) out["unknown_robot"] += g->unknown();
     if (g->limited() > 0) out["rate_limited"] += g->limited();
   }

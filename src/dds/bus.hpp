@@ -133,8 +133,10 @@ class SampleGuard {
 /// One participant with every forage topic, its writers and readers.
 class Bus {
  public:
-  /// Throws std::runtime_error naming the call when Cyclone DDS cannot start.
-  Bus(const Scenario& scenario, std::uint32_t domain);
+  /// Throws std::runtime_error naming the call when Cyclone DDS cannot start. The clock's
+  /// reader only where it is read (agents): a reader whose samples nobody takes keeps waking
+  /// wait(). robot_status has no reader here: it is for other subscribers (ROS 2 tools, logs).
+  Bus(const Scenario& scenario, std::uint32_t domain, bool reads_clock);
 
   void write(const StateMsg& s, double dt);
   void write_virtual_obstacles(std::uint32_t robot, std::uint64_t tick, double dt, std::span<const VirtualObstacle> v);
@@ -147,7 +149,6 @@ class Bus {
   void take(std::vector<ItemsMsg<VirtualObstacle>>& out);
   void take(std::vector<ItemsMsg<MapCell>>& out);
   void take(std::vector<ClockMsg>& out);
-  void take(std::vector<StatusMsg>& out);
 
   /// Waits until any reader has data or `seconds` have passed.
   void wait(double seconds);
@@ -163,11 +164,11 @@ class Bus {
   const Scenario& scenario_;
   SampleGuard guard_;
   // One a topic, before the participant: Cyclone's threads call them until it is deleted.
-  Gate state_gate_, vo_gate_, cell_gate_, clock_gate_, status_gate_;
+  Gate state_gate_, vo_gate_, cell_gate_, clock_gate_;
   Entity participant_;
   Entity state_t_, vo_t_, cell_t_, clock_t_, status_t_;
   Entity state_w_, vo_w_, cell_w_, clock_w_, status_w_;
-  Entity state_r_, vo_r_, cell_r_, clock_r_, status_r_;
+  Entity state_r_, vo_r_, cell_r_, clock_r_;
   Entity waitset_;
   std::unordered_map<dds_instance_handle_t, dds_guid_t> participants_;  // of each remote writer
 };

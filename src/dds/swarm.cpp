@@ -181,6 +181,30 @@ void mark_lost(Recording& rec, RobotAgent& a, std::uint32_t j, Bus& bus) {
   bus.write(StatusMsg{j, RobotStatus::Lost}, rt.end_time);
 }
 
+/// What the recorder holds under either clock: the bus, the world, every robot as the states
+/// say (without planners), and the recording, its trace started.
+struct RecorderSide {
+  RecorderSide(const Scenario& s, const DdsOptions& opt) : bus(s, opt.domain, false), world(make_world(s)) {
+    rec.trace.dt = s.sim.dt;
+    for (std::size_t j = 0; j < s.robots.size(); ++j) {
+      robots.push_back(make_robot_agent(s, j, false));
+      rec.trace.robots.push_back(start_trace(s, world, robots.back(), j));
+    }
+  }
+  /// After the stop: it is reliable and transient-local, but the agents must still be there to
+  /// read it.
+  Recording finish() {
+    const auto t0 = Clock::now();
+    while (seconds_since(t0) < 0.5) bus.wait(0.05);
+    rec.dropped = bus.dropped();
+    return std::move(rec);
+  }
+  Bus bus;
+  World world;
+  std::vector<RobotAgent> robots;
+  Recording rec;
+};
+
 StateMsg state_of(const RobotAgent& a, std::uint32_t robot, std::uint64_t tick) {
   return {.robot = robot,
           .tick = tick,
@@ -198,19 +222,29 @@ StateMsg state_of(const RobotAgent& a, std::uint32_t robot, std::uint64_t tick) 
           .map_cells = static_cast<std::uint32_t>(a.mapped.size())};
 }
 
+/// What an agent holds under either clock: the bus, its own copy of the world, the board, every
+/// robot as it knows it (only its own with a planner), and their bodies for its sensor.
+struct AgentSide {
+  AgentSide(const Scenario& s, std::uint32_t self, const DdsOptions& opt)
+      : bus(s, opt.domain, true), world(make_world(s)), boundary(boundary_slabs(s.bounds)), board(s.swarm, s.robots.size()),
+        bodies(s.robots.size()) {
+    for (std::size_t j = 0; j < s.robots.size(); ++j) robots.push_back(make_robot_agent(s, j, j == self));
+  }
+  Bus bus;
+  World world;
+  std::array<Shape, 4> boundary;
+  LocalBoard board;
+  std::vector<RobotAgent> robots;
+  RobotBodies bodies;
+};
+
 void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions& opt) {
   const std::size_t n = s.robots.size();
   const double dt = s.sim.dt;
-  Bus bus(s, opt.domain);
-  const World world = make_world(s);
-  const auto boundary = boundary_slabs(s.bounds);
-  LocalBoard board(s.swarm, n);
-  // Every robot as this agent knows it; only its own has a planner.
-  std::vector<RobotAgent> robots;
-  for (std::size_t j = 0; j < n; ++j) robots.push_back(make_robot_agent(s, j, j == self));
+  AgentSide side(s, self, opt);
+  auto& [bus, world, boundary, board, robots, bodies] = side;
   RobotAgent& me = robots[self];
   std::vector<std::uint8_t> lost(n, 0);
-  RobotBodies bodies(n);
   TickInbox inbox(n);
 
   StateMsg mine = state_of(me, self, 0);
@@ -310,15 +344,8 @@ void run_lockstep_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
 Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
   const std::size_t n = s.robots.size();
   const double dt = s.sim.dt;
-  Bus bus(s, opt.domain);
-  const World world = make_world(s);
-  std::vector<RobotAgent> robots;
-  Recording rec;
-  rec.trace.dt = dt;
-  for (std::size_t j = 0; j < n; ++j) {
-    robots.push_back(make_robot_agent(s, j, false));
-    rec.trace.robots.push_back(start_trace(s, world, robots.back(), j));
-  }
+  RecorderSide side(s, opt);
+  auto& [bus, world, robots, rec] = side;
   std::vector<std::uint8_t> lost(n, 0);
   TickInbox inbox(n);
   for (std::uint64_t k = 0;; ++k) {
@@ -359,11 +386,7 @@ Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
     bus.write(clock, dt);
     if (clock.stop) break;
   }
-  // The stop is reliable and transient-local, but the agents must still be there to read it.
-  const auto t0 = Clock::now();
-  while (seconds_since(t0) < 0.5) bus.wait(0.05);
-  rec.dropped = bus.dropped();
-  return rec;
+  return side.finish();
 }
 
 /// Wall-clock latencies of shared items from other robots, from writing to taking.
@@ -382,16 +405,11 @@ struct LatencyStats {
 void run_realtime_agent(const Scenario& s, std::uint32_t self, const DdsOptions& opt) {
   const std::size_t n = s.robots.size();
   const double dt = s.sim.dt;
-  Bus bus(s, opt.domain);
-  const World world = make_world(s);
-  const auto boundary = boundary_slabs(s.bounds);
-  LocalBoard board(s.swarm, n);
-  std::vector<RobotAgent> robots;
-  for (std::size_t j = 0; j < n; ++j) robots.push_back(make_robot_agent(s, j, j == self));
+  AgentSide side(s, self, opt);
+  auto& [bus, world, boundary, board, robots, bodies] = side;
   RobotAgent& me = robots[self];
   std::vector<std::int64_t> newest(n, -1);  // tick of the newest state of each robot
   std::vector<Clock::time_point> heard(n, Clock::now());
-  RobotBodies bodies(n);
   LatencyStats latency;
   std::vector<StateMsg> states;
   std::vector<ItemsMsg<VirtualObstacle>> vos;
@@ -422,8 +440,25 @@ void run_realtime_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
     }
     for (const auto& m : cells) board.publish_map(m.items);
   };
+  // The swarm starts together: once the recorder has every robot's first state (its clock says
+  // so) and we have heard from every robot, or after join_timeout. Until then our state goes out
+  // every 100 ms, for the others to discover us.
+  const auto joining = Clock::now();
+  bool started = false;
+  while (!started && seconds_since(joining) < opt.join_timeout) {
+    bus.write(state_of(me, self, 0), dt);
+    const auto sent = Clock::now();
+    while (seconds_since(sent) < kResend) {
+      bus.wait(kResend);
+      clocks.clear();
+      bus.take(clocks);
+      started = started || !clocks.empty();
+      drain();
+    }
+    newest[self] = 0;
+    started = started && std::all_of(newest.begin(), newest.end(), [](std::int64_t t) { return t >= 0; });
+  }
   const auto start = Clock::now();
-  bus.write(state_of(me, self, 0), dt);
   for (std::uint64_t tick = 0; me.status == RobotStatus::Running; ++tick) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(static_cast<double>(tick) * dt));
     // Taking samples as they come keeps the wait a wait: a reader with data wakes the waitset.
@@ -473,15 +508,8 @@ void run_realtime_agent(const Scenario& s, std::uint32_t self, const DdsOptions&
 Recording run_realtime_recorder(const Scenario& s, const DdsOptions& opt) {
   const std::size_t n = s.robots.size();
   const double dt = s.sim.dt;
-  Bus bus(s, opt.domain);
-  const World world = make_world(s);
-  std::vector<RobotAgent> robots;
-  Recording rec;
-  rec.trace.dt = dt;
-  for (std::size_t j = 0; j < n; ++j) {
-    robots.push_back(make_robot_agent(s, j, false));
-    rec.trace.robots.push_back(start_trace(s, world, robots.back(), j));
-  }
+  RecorderSide side(s, opt);
+  auto& [bus, world, robots, rec] = side;
   std::vector<std::int64_t> newest(n, 0);
   std::vector<Clock::time_point> heard(n, Clock::now());
   std::vector<std::uint8_t> joined(n, 0);
@@ -491,7 +519,14 @@ Recording run_realtime_recorder(const Scenario& s, const DdsOptions& opt) {
   auto running = [&] {
     return std::any_of(robots.begin(), robots.end(), [](const RobotAgent& a) { return a.status == RobotStatus::Running; });
   };
+  bool started = false;
+  const auto joining = Clock::now();
   while (running()) {
+    if (!started && (std::all_of(joined.begin(), joined.end(), [](std::uint8_t j) { return j != 0; }) ||
+                     seconds_since(joining) > opt.join_timeout)) {
+      bus.write(ClockMsg{1, false, {}}, dt);  // the start
+      started = true;
+    }
     bus.wait(0.05);
     states.clear();
     vos.clear();
@@ -524,10 +559,7 @@ Recording run_realtime_recorder(const Scenario& s, const DdsOptions& opt) {
     }
   }
   bus.write(ClockMsg{0, true, {}}, dt);
-  const auto t0 = Clock::now();
-  while (seconds_since(t0) < 0.5) bus.wait(0.05);
-  rec.dropped = bus.dropped();
-  return rec;
+  return side.finish();
 }
 
 }  // namespace

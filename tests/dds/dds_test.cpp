@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -76,9 +77,7 @@ class Process {
 };
 
 /// Waits until a robot's state of tick `tick` or later is on the bus; false at the deadline.
-bool wait_for_tick(std::uint32_t domain, const char* robot, std::uint64_t tick, std::chrono::seconds deadline) {
-  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
-  if (p < 0) return false;
+bool wait_for_tick(dds_entity_t p, const char* robot, std::uint64_t tick, std::chrono::seconds deadline) {
   const dds_entity_t topic =
       dds_create_topic(p, &forage_msgs_msg_dds__RobotState__desc, "rt/forage/robot_state", nullptr, nullptr);
   dds_qos_t* qos = dds_create_qos();
@@ -99,6 +98,14 @@ bool wait_for_tick(std::uint32_t domain, const char* robot, std::uint64_t tick, 
     if (n > 0) dds_return_loan(reader, buf, n);
     std::this_thread::sleep_for(1ms);
   }
+  dds_delete(reader);
+  return seen;
+}
+
+bool wait_for_tick(std::uint32_t domain, const char* robot, std::uint64_t tick, std::chrono::seconds deadline) {
+  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
+  if (p < 0) return false;
+  const bool seen = wait_for_tick(p, robot, tick, deadline);
   dds_delete(p);
   return seen;
 }
@@ -140,6 +147,23 @@ TEST(DdsSwarm, LockstepWithLatencyIsDeterministic) {
   ASSERT_EQ(r.status, 0) << r.out;
   // Two seconds of latency reach r2 after it has met the pocket: the run is not the one without.
   EXPECT_NE(test::slurp(dir / "a" / "trajectory.csv"), test::slurp(dir / "in" / "trajectory.csv"));
+}
+
+TEST(DdsSwarm, RealtimeRobotsReachTheirGoals) {
+  use_loopback_config();
+  const auto dir = test::temp_dir("dds-realtime");
+  const std::string pair = FORAGE_SOURCE_DIR "/tests/dds/dash-pair.yaml";
+  Process swarm({FORAGE_BINARY, "swarm", pair, "--processes", "--clock", "realtime", "--domain",
+                 std::to_string(domain_for(4)), "--out", (dir / "dds").string()});
+  ASSERT_EQ(swarm.wait(60s), 0);
+  const std::string summary = test::slurp(dir / "dds" / "summary.json");
+  EXPECT_NE(summary.find("\"name\": \"a\",\n      \"status\": \"reached\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"name\": \"b\",\n      \"status\": \"reached\""), std::string::npos) << summary;
+  // About 4.4 s at 20 ticks a second: one row a tick and robot, less the odd lost pose.
+  const std::string csv = test::slurp(dir / "dds" / "trajectory.csv");
+  const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
+  EXPECT_GT(rows, 150);
+  EXPECT_LE(rows, 2 * 89 + 2);
 }
 
 TEST(DdsSwarm, AKilledAgentIsLostAndTheOthersGoOn) {
@@ -185,6 +209,12 @@ std::size_t play_rogue(std::uint32_t domain) {
   const dds_entity_t state_writer = dds_create_writer(p, state_topic, qos, nullptr);
   const dds_entity_t vo_writer = dds_create_writer(p, vo_topic, qos, nullptr);
   dds_delete_qos(qos);
+  // Speaks once the robots have claimed their names: r1 computes its tick 2 only when every
+  // process has had every robot's first state.
+  if (!wait_for_tick(p, "r1", 2, 60s)) {
+    dds_delete(p);
+    return 0;
+  }
   forage_msgs_msg_dds__RobotState_ pose{};
   std::snprintf(pose.header.frame_id, sizeof pose.header.frame_id, "map");
   forage_msgs_msg_dds__VirtualObstacle_ items[64];
@@ -217,18 +247,16 @@ TEST(DdsSwarm, ARogueParticipantChangesNothing) {
   use_loopback_config();
   const auto dir = test::temp_dir("dds-rogue");
   const std::uint32_t domain = domain_for(3);
-  Process swarm(swarm_args(dir / "dds", domain, {"--processes"}));
-  // The agents have claimed their names by the time the rogue speaks.
-  std::this_thread::sleep_for(500ms);
   std::size_t sent = 0;
   std::thread rogue([&] { sent = play_rogue(domain); });
+  Process swarm(swarm_args(dir / "dds", domain, {"--processes"}));
   const int status = swarm.wait(120s);
   rogue.join();
   ASSERT_EQ(status, 0);
   EXPECT_GE(sent, 1'000'000u);
   EXPECT_EQ(test::slurp(dir / "dds" / "trajectory.csv"), in_process_trajectory(dir));
   const std::string summary = test::slurp(dir / "dds" / "summary.json");
-  for (const char* reason : {"\"unknown_robot\"", "\"impostor\""}) {
+  for (const char* reason : {"\"unknown_robot\"", "\"impostor\"", "\"not_finite\""}) {
     EXPECT_NE(summary.find(reason), std::string::npos) << reason << "\n" << summary;
   }
 }
