@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <thread>
 
@@ -135,18 +136,23 @@ TEST(DdsSwarm, LockstepTrajectoriesEqualTheInProcessRun) {
   EXPECT_NE(summary.find("\"virtual_obstacles\": 1"), std::string::npos) << summary;
 }
 
-TEST(DdsSwarm, LockstepWithLatencyIsDeterministic) {
+TEST(DdsSwarm, LockstepWithLatencyEqualsTheInProcessRunWithIt) {
   use_loopback_config();
   const auto dir = test::temp_dir("dds-latency");
-  for (const char* run : {"a", "b"}) {
-    Process swarm(swarm_args(dir / run, domain_for(1), {"--processes", "--latency", "2"}));
-    ASSERT_EQ(swarm.wait(120s), 0);
+  Process swarm(swarm_args(dir / "dds", domain_for(1), {"--processes", "--latency", "2"}));
+  ASSERT_EQ(swarm.wait(120s), 0);
+  // The same scenario with swarm.latency 2, in one process.
+  const auto scenario = dir / "latency.yaml";
+  {
+    std::ofstream f(scenario);
+    f << test::slurp(kTrio) << "swarm: {latency: 2}\n";
   }
-  EXPECT_EQ(test::slurp(dir / "a" / "trajectory.csv"), test::slurp(dir / "b" / "trajectory.csv"));
-  const auto r = test::run_command(std::string(FORAGE_BINARY) + " run " + kTrio + " --out " + (dir / "in").string());
+  const auto r = test::run_command(std::string(FORAGE_BINARY) + " run " + scenario.string() + " --out " +
+                                   (dir / "in-latency").string());
   ASSERT_EQ(r.status, 0) << r.out;
-  // Two seconds of latency reach r2 after it has met the pocket: the run is not the one without.
-  EXPECT_NE(test::slurp(dir / "a" / "trajectory.csv"), test::slurp(dir / "in" / "trajectory.csv"));
+  EXPECT_EQ(test::slurp(dir / "dds" / "trajectory.csv"), test::slurp(dir / "in-latency" / "trajectory.csv"));
+  // Two seconds of latency reach r2 after it has met the pocket: not the run without it.
+  EXPECT_NE(test::slurp(dir / "dds" / "trajectory.csv"), in_process_trajectory(dir));
 }
 
 TEST(DdsSwarm, RealtimeRobotsReachTheirGoals) {
