@@ -12,7 +12,7 @@ set(FORAGE_LAYERS
     sim 4 validation 4
     metrics 5
     generators 6 testing 6
-    io 7
+    io 7 dds 7
     apps 8)
 
 if(NOT ROOT)

@@ -12,7 +12,6 @@
 #include "forage/metrics/metrics.hpp"
 #include "forage/planning/registry.hpp"
 #include "forage/sim/simulation.hpp"
-#include "forage/validation/validate.hpp"
 
 namespace forage::cli {
 
@@ -21,12 +20,8 @@ namespace {
 struct RunOptions {
   std::string scenario;
   bool out_given = false;  ///< --out was on the command line, maybe as ""
-  std::string planner;
-  std::uint64_t seed = 0;
+  ScenarioOverrides overrides;
   std::string out;
-  std::string share;
-  std::vector<std::string> params;  // KEY=VALUE
-  std::vector<std::string> plugins;
 };
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -36,21 +31,9 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-int run(const RunOptions& opt, bool seed_given) {
-  load_plugins(opt.plugins);
-  const std::string text = io::read_text_file(opt.scenario, io::kMaxScenarioBytes);
-  io::RunOverrides overrides{.planner = opt.planner};
-  for (const std::string& kv : opt.params) {
-    try {
-      const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
-      overrides.params.push_back(v.params.at(0));
-    } catch (const InputError& e) {
-      throw UsageError(std::string("--param: ") + e.what());
-    }
-  }
-  if (seed_given) overrides.seed = opt.seed;
-  if (!opt.share.empty()) overrides.share = opt.share == "on";
-  const Scenario scenario = io::with_overrides(io::parse_scenario(text, opt.scenario), overrides, opt.scenario);
+int run(const RunOptions& opt) {
+  std::string text;
+  const Scenario scenario = load_scenario(opt.scenario, opt.overrides, text);
 
   // The scenario's name chooses only a directory under out/, never a path.
   const std::filesystem::path out = !opt.out_given
@@ -65,34 +48,58 @@ int run(const RunOptions& opt, bool seed_given) {
   io::write_run_directory(run_dir, text, scenario, trace, summary,
                           {.command = io::command_line(), .machine = io::machine_description()});
 
-  std::string outcome;
-  for (const auto& r : summary.robots) {
-    outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
-  }
-  fmt::print("{} [{} seed {}]: {} -> {}\n", scenario.name, scenario.planner.name, scenario.sim.seed, outcome,
-             out.string());
+  print_outcome(scenario, summary, out.string());
   return kExitOk;
 }
 
 }  // namespace
 
+void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out) {
+  std::string outcome;
+  for (const auto& r : summary.robots) {
+    outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
+  }
+  fmt::print("{} [{} seed {}]: {} -> {}\n", scenario.name, scenario.planner.name, scenario.sim.seed, outcome, out);
+}
+
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& opt, std::string& text) {
+  load_plugins(opt.plugins);
+  text = io::read_text_file(path, io::kMaxScenarioBytes);
+  io::RunOverrides overrides{.planner = opt.planner};
+  for (const std::string& kv : opt.params) {
+    try {
+      const PlannerVariant v = parse_planner_variant("p[" + kv + "]", "--param");
+      overrides.params.push_back(v.params.at(0));
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--param: ") + e.what());
+    }
+  }
+  overrides.seed = opt.seed;
+  if (!opt.share.empty()) overrides.share = opt.share == "on";
+  return io::with_overrides(io::parse_scenario(text, path), overrides, path);
+}
+
+void add_override_options(CLI::App* cmd, ScenarioOverrides& opt) {
+  std::string planners;
+  for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
+  cmd->add_option("--planner", opt.planner, "Planner, overriding the file: " + planners);
+  cmd->add_option("--seed", opt.seed, "Random seed, overriding the file")->check(seed_validator());
+  cmd->add_option("--param", opt.params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
+  cmd->add_option("--share", opt.share, "Share virtual obstacles: on|off, overriding the file")
+      ->check(CLI::IsMember({"on", "off"}));
+  add_plugin_option(cmd, opt.plugins);
+}
+
 Action add_run_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one scenario and write its results");
   cmd->add_option("scenario", opt->scenario, "Scenario file (YAML)")->required();
-  std::string planners;
-  for (std::string_view n : planner_names()) planners += (planners.empty() ? "" : "|") + std::string(n);
-  cmd->add_option("--planner", opt->planner, "Planner, overriding the file: " + planners);
-  cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(seed_validator());
-  cmd->add_option("--param", opt->params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
+  add_override_options(cmd, opt->overrides);
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
-  cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
-      ->check(CLI::IsMember({"on", "off"}));
-  add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;
-    return run(*opt, cmd->count("--seed") > 0);
+    return run(*opt);
   };
 }
 
