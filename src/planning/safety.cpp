@@ -16,10 +16,6 @@ RobotParams robot_of(const Scale& s) {
   return {.radius = s.radius, .wheel_base = s.wheel_base, .max_wheel_speed = s.max_speed, .max_wheel_accel = s.max_accel};
 }
 
-}  // namespace
-
-namespace {
-
 /// The sensed obstacles that a drive of `horizon` seconds can come near.
 void near_obstacles(const Observation& obs, const Scale& scale, double horizon,
                     std::vector<const SensedObstacle*>& near) {

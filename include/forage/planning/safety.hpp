@@ -35,7 +35,7 @@ struct Guard {
 /// either (an obstacle newly in view), the least bad of braking and the caps (kept = false).
 Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, double keep);
 
-/// The guard applied to a planner's step, what bfo, swbfo and tangentbug do with every step:
+/// The guard applied to a planner's step, what bfo, swbfo, bug2 and tangentbug do with every step:
 /// its speed cap becomes guarded_speed's for keeping a tenth of the radius. When no cap of the
 /// new target is safe, the drive the guard let through last tick goes on, if it still keeps
 /// the clearance (a planner that changes its mind close to an obstacle is not left without a
