@@ -91,14 +91,10 @@ PlanStep Bug2Planner::plan(const Observation& obs) {
 }
 
 PlanStep Bug2Planner::drive(const Observation& obs, Vec2 target, std::string_view mode, PlanStep out) const {
-  // Another robot this one gives way to near the target: let it pass.
-  for (const SensedObstacle& o : obs.obstacles) {
-    if (o.kind == SensedKind::Robot && o.id >= context_.robot_index &&
-        surface_distance(o, target) - obs.robot_radius < 0.5 * params_.follow_distance) {
-      out.target = obs.pose.position;
-      out.mode = "wait";
-      return out;
-    }
+  if (robot_clearance(obs, target, context_.robot_index) < 0.5 * params_.follow_distance) {
+    out.target = obs.pose.position;  // another robot this one gives way to near the target: let it pass
+    out.mode = "wait";
+    return out;
   }
   out.target = target;
   out.mode = mode;

@@ -72,6 +72,14 @@ double ahead_speed(const RangeScan& scan, double yaw, const Scale& scale) {
   return scale.max_speed * std::clamp(scan.rho[static_cast<std::size_t>(ahead)] / (2.0 * scale.body()), 0.15, 1.0);
 }
 
+double robot_clearance(const Observation& obs, Vec2 q, std::uint32_t robots_below) {
+  double c = kInf;
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (o.kind == SensedKind::Robot && o.id >= robots_below) c = std::min(c, surface_distance(o, q) - obs.robot_radius);
+  }
+  return c;
+}
+
 bool in_graph(const SensedObstacle& o, std::uint32_t robots_below) {
   return o.kind != SensedKind::Robot || o.id < robots_below;
 }

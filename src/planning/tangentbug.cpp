@@ -34,15 +34,6 @@ Vec2 rotate(Vec2 v, double a) {
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
-/// The clearance of the body at q to the other robots that are not obstacles of the graph.
-double robot_clearance(const Observation& obs, Vec2 q, std::uint32_t robots_below) {
-  double c = kInf;
-  for (const SensedObstacle& o : obs.obstacles) {
-    if (o.kind == SensedKind::Robot && o.id >= robots_below) c = std::min(c, surface_distance(o, q) - obs.robot_radius);
-  }
-  return c;
-}
-
 /// Whether two obstacles, grown by inflation, touch: then their grown boundaries are one
 /// boundary of the free space, and following may pass from one to the other.
 bool grown_touch(const SensedObstacle& x, const SensedObstacle& y, double inflation) {

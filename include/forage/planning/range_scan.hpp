@@ -57,6 +57,10 @@ struct RangeScan {
 /// before it reaches the grown obstacle [m/s].
 double ahead_speed(const RangeScan& scan, double yaw, const Scale& scale);
 
+/// The clearance of the body at q to the other robots that are not obstacles of the scan (those
+/// with an index of robots_below or more: the ones this robot gives way to) [m].
+double robot_clearance(const Observation& obs, Vec2 q, std::uint32_t robots_below);
+
 RangeScan range_scan(Vec2 origin, std::span<const SensedObstacle> obstacles, double inflation, int rays,
                      double range, double first_angle, std::uint32_t robots_below = 0);
 
