@@ -51,7 +51,7 @@ void apply_state(RobotAgent& a, const StateMsg& s) {
 /// so memory is bounded by robots x two ticks x the per-tick bounds.
 class TickInbox {
  public:
-  explicit TickInbox(std::size_t robots) : ticks_(robots) {}
+  explicit TickInbox(std::size_t robots) : ticks_(robots), heard_(robots, Clock::now()) {}
 
   void pull(Bus& bus) {
     states_.clear();
@@ -60,7 +60,9 @@ class TickInbox {
     bus.take(states_);
     bus.take(vos_);
     bus.take(cells_);
+    const auto now = Clock::now();
     for (StateMsg& s : states_) {
+      heard_[s.robot] = now;  // a resent state of a closed tick still says its agent is alive
       if (Slot* slot = slot_of(bus, s.robot, s.tick)) slot->state = std::move(s);
     }
     for (auto& m : vos_) add(bus, m, &Slot::vos, kMaxVirtualObstaclesPerTick);
@@ -103,6 +105,9 @@ class TickInbox {
            std::to_string(s.cells.size()) + "/" + std::to_string(s.state->map_cells) + " map cells";
   }
 
+  /// Seconds since any state of robot j last arrived (or since the inbox began).
+  double silent_for(std::uint32_t j) const { return seconds_since(heard_[j]); }
+
   /// Tick k is done: its slots and every older one go, and their late samples are stale.
   void close(std::uint64_t k) {
     floor_ = k + 1;
@@ -142,6 +147,7 @@ class TickInbox {
   }
 
   std::vector<std::map<std::uint64_t, Slot>> ticks_;
+  std::vector<Clock::time_point> heard_;
   std::uint64_t floor_ = 0;
   std::vector<StateMsg> states_;
   std::vector<ItemsMsg<VirtualObstacle>> vos_;
@@ -348,23 +354,45 @@ Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
   auto& [bus, world, robots, rec] = side;
   std::vector<std::uint8_t> lost(n, 0);
   TickInbox inbox(n);
+  auto lost_list = [&] {
+    std::vector<std::uint32_t> out;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (lost[j]) out.push_back(static_cast<std::uint32_t>(j));
+    }
+    return out;
+  };
   for (std::uint64_t k = 0;; ++k) {
     const std::vector<std::uint32_t> members = members_of(robots, lost);
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     const double timeout = k == 0 ? opt.join_timeout : opt.lost_timeout;
     for (;;) {
       inbox.pull(bus);
-      const bool all = std::all_of(members.begin(), members.end(), [&](std::uint32_t j) { return inbox.complete(j, k); });
+      const bool all =
+          std::all_of(members.begin(), members.end(), [&](std::uint32_t j) { return lost[j] || inbox.complete(j, k); });
       if (all) break;
       if (seconds_since(t0) > timeout) {
+        // Lost are the silent ones. An agent that still resends its state is alive, and waits,
+        // most likely, for a state of the silent one that reached us but not it: it goes on once
+        // it hears that one is lost. Only when every late agent still speaks are they all lost.
+        std::vector<std::uint32_t> late;
         for (std::uint32_t j : members) {
-          if (inbox.complete(j, k)) continue;
+          if (!lost[j] && !inbox.complete(j, k)) late.push_back(j);
+        }
+        std::vector<std::uint32_t> silent;
+        for (std::uint32_t j : late) {
+          if (inbox.silent_for(j) > timeout) silent.push_back(j);
+        }
+        const bool all_late = silent.empty();
+        for (std::uint32_t j : all_late ? late : silent) {
           lost[j] = 1;
           std::fprintf(stderr, "forage recorder: %s lost at tick %llu: %s\n", s.robots[j].name.c_str(),
                        static_cast<unsigned long long>(k), inbox.missing(j, k).c_str());
           mark_lost(rec, robots[j], j, bus);
         }
-        break;
+        if (all_late) break;
+        // The same tick again, now with the lost: the survivors stop waiting for them.
+        if (k >= 1) bus.write(ClockMsg{k, false, lost_list()}, dt);
+        t0 = Clock::now();
       }
       bus.wait(0.02);
     }
@@ -378,10 +406,7 @@ Recording run_lockstep_recorder(const Scenario& s, const DdsOptions& opt) {
       for (std::uint32_t j : present) record_tick(robots[j], j, rec.trace, s, world, t, t - dt, k, 1);
     }
     inbox.close(k);
-    ClockMsg clock{k + 1, false, {}};
-    for (std::size_t j = 0; j < n; ++j) {
-      if (lost[j]) clock.lost.push_back(static_cast<std::uint32_t>(j));
-    }
+    ClockMsg clock{k + 1, false, lost_list()};
     clock.stop = members_of(robots, lost).empty();
     bus.write(clock, dt);
     if (clock.stop) break;
