@@ -41,7 +41,7 @@ Scenario swarm_scenario(std::size_t robots, std::size_t discs, double side, std:
   // arena (4 million cells at 0.5 m) are measured apart (BM_MemoryField in planning_bench).
   s.planner = PlannerConfig{.name = "swbfo",
                             .params = {{"bacteria", 100}, {"w_goal", 2e-6}, {"h_goal", 50.0}, {"memory", 0.0}}};
-  s.sim.max_time = 1e5;
+  s.sim.max_time = 4e4;  // no run here ends by time; within validate()'s 1e6 ticks
   const World world = make_world(s);
   std::mt19937_64 rng(seed + 1);
   // Starts already taken, by 4 m cell, so that each new one is checked against its neighbours only.
