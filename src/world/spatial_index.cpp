@@ -82,7 +82,7 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
   const std::size_t cells = static_cast<std::size_t>(nx_ * ny_);
   cell_start_.assign(cells + 1, 0);
   std::vector<bool> binned(boxes_.size(), false);
-  single_cell_.assign(boxes_.size(), 0);
+  std::vector<std::uint8_t> single_cell(boxes_.size(), 0);  // 1: item i is binned in one cell only
   for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
     const Aabb& b = boxes_[i];
     if (!is_finite(b)) {
@@ -96,7 +96,7 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
       continue;
     }
     binned[i] = true;
-    single_cell_[i] = span == 1;
+    single_cell[i] = span == 1;
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) ++cell_start_[cell_key(cx, cy) + 1];
   }
@@ -111,6 +111,23 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
     const CellRange r = range_of(boxes_[i]);
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) cell_items_[fill[cell_key(cx, cy)]++] = i;
+  }
+  // The boxes again, in cell order and by coordinate: a query reads its cells' entries
+  // contiguously instead of through the index array into boxes_ (issue 14: that load was a
+  // third of the query's time at 5,000 discs).
+  const std::size_t entries = cell_items_.size();
+  cell_lo_x_.resize(entries);
+  cell_lo_y_.resize(entries);
+  cell_hi_x_.resize(entries);
+  cell_hi_y_.resize(entries);
+  cell_single_.resize(entries);
+  for (std::size_t k = 0; k < entries; ++k) {
+    const std::uint32_t i = cell_items_[k];
+    cell_lo_x_[k] = boxes_[i].min.x;
+    cell_lo_y_[k] = boxes_[i].min.y;
+    cell_hi_x_[k] = boxes_[i].max.x;
+    cell_hi_y_[k] = boxes_[i].max.y;
+    cell_single_[k] = single_cell[i];
   }
 }
 
@@ -134,17 +151,20 @@ void GridIndex::query(const Aabb& q, std::vector<std::uint32_t>& out) const {
         for (std::int64_t cx = x0; cx <= x1; ++cx) {
           const std::int64_t c = cell_key(cx, cy);
           for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            // overlaps(box, q), from the cell-ordered arrays.
+            if (!(cell_lo_x_[k] <= q.max.x && q.min.x <= cell_hi_x_[k] && cell_lo_y_[k] <= q.max.y &&
+                  q.min.y <= cell_hi_y_[k])) {
+              continue;
+            }
             const std::uint32_t i = cell_items_[k];
-            const Aabb& b = boxes_[i];
-            if (!overlaps(b, q)) continue;
             // An item in one cell only is met once; no need for the test below (a hot path).
-            if (single_cell_[i]) {
+            if (cell_single_[k]) {
               out.push_back(i);
               continue;
             }
             // Report only from the cell of the overlap's lower-left corner (see header).
-            const double lx = std::max(b.min.x, q.min.x);
-            const double ly = std::max(b.min.y, q.min.y);
+            const double lx = std::max(cell_lo_x_[k], q.min.x);
+            const double ly = std::max(cell_lo_y_[k], q.min.y);
             if (clamp_cell(raw_cell(lx, origin_.x, cell_size_), nx_) == cx &&
                 clamp_cell(raw_cell(ly, origin_.y, cell_size_), ny_) == cy) {
               out.push_back(i);

@@ -39,8 +39,10 @@ class GridIndex {
   std::int64_t ny_ = 0;
   std::vector<std::uint32_t> cell_start_;  // CSR layout: items of cell c are
   std::vector<std::uint32_t> cell_items_;  // cell_items_[cell_start_[c] .. cell_start_[c+1])
+  // The binned boxes by coordinate, in cell_items_'s order (structure of arrays).
+  std::vector<double> cell_lo_x_, cell_lo_y_, cell_hi_x_, cell_hi_y_;
+  std::vector<std::uint8_t> cell_single_;  // 1: the entry's item is binned in one cell only
   std::vector<std::uint32_t> overflow_;
-  std::vector<std::uint8_t> single_cell_;  // 1: the item is binned in one cell only
 };
 
 }  // namespace forage
