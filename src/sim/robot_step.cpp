@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "forage/planning/registry.hpp"
 #include "forage/robot/tracking_controller.hpp"
@@ -20,8 +21,41 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
 
 }  // namespace
 
+std::span<const std::uint32_t> NeighbourList::around(const World& world, Vec2 p, double range) {
+  // A hair inside the skin: the world's query box has a margin that grows with |p| (1e-9).
+  const double keep = skin_ * (1.0 - 1e-6);
+  if (range != range_ || !(distance2(p, centre_) <= keep * keep)) {
+    world.static_near(p, range + skin_, statics_);
+    centre_ = p;
+    range_ = range;
+    ++rebuilds_;
+  }
+  return statics_;
+}
+
+std::span<const std::uint32_t> RobotNeighbourList::around(const RobotBodies& bodies, Vec2 p, double range) {
+  // Both ends may have moved: this robot from the centre, the other by the drift at most.
+  const double keep = skin_ * (1.0 - 1e-6);
+  if (range != range_ || bodies.epoch != epoch_ || !(distance(p, centre_) + (bodies.drift - drift_at_) <= keep)) {
+    bodies.index.query(inflated(Aabb{p, p}, range + skin_), robots_);
+    for (std::uint32_t& k : robots_) k = bodies.running[k];  // running is in robot order
+    centre_ = p;
+    range_ = range;
+    drift_at_ = bodies.drift;
+    epoch_ = bodies.epoch;
+    ++rebuilds_;
+  }
+  return robots_;
+}
+
+double neighbour_skin(const Scenario& scenario) {
+  return std::max(0.1 * scenario.sensor.range, 2.0 * scenario.robot.radius);
+}
+
 RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i, bool with_planner) {
   RobotAgent a;
+  a.neighbours = NeighbourList(neighbour_skin(scenario));
+  a.robot_neighbours = RobotNeighbourList(neighbour_skin(scenario));
   a.goal = scenario.goal_of(i);
   a.state.pose = {scenario.robots[i].start, wrap_angle(scenario.yaw_of(i))};
   if (!with_planner) return a;
@@ -58,19 +92,45 @@ std::array<Shape, 4> boundary_slabs(const Aabb& b) {
 void RobotBodies::rebuild(const Scenario& scenario) {
   running.clear();
   std::vector<Aabb> boxes;
+  bool joined = last_.size() != discs.size();
+  if (joined) {
+    last_.assign(discs.size(), Vec2{});
+    last_in_world_.assign(discs.size(), 0);
+  }
+  double moved = 0.0;
+  double radius = 0.0;
   for (std::size_t i = 0; i < discs.size(); ++i) {
-    if (!in_world[i]) continue;
+    if (!in_world[i]) {
+      last_in_world_[i] = 0;
+      continue;
+    }
     running.push_back(static_cast<std::uint32_t>(i));
     boxes.push_back(bounding_box(discs[i]));
+    const Circle& disc = std::get<Circle>(discs[i]);
+    const Vec2 c = disc.center;
+    radius = std::max(radius, disc.radius);
+    if (last_in_world_[i]) {
+      moved = std::max(moved, distance(c, last_[i]));
+    } else {
+      joined = true;
+    }
+    last_[i] = c;
+    last_in_world_[i] = 1;
   }
+  // A NaN centre (never from the simulator; a DDS sample is checked before) voids every list.
+  if (!(moved < std::numeric_limits<double>::infinity())) joined = true;
+  drift += moved;
+  if (joined) ++epoch;
+  radius_ = radius;
   index = GridIndex(boxes, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius));
 }
 
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,
-           Vec2 p, double range, double t, std::vector<SensedObstacle>& out) {
+           Vec2 p, double range, double t, NeighbourList& neighbours, RobotNeighbourList& robots,
+           std::vector<SensedObstacle>& out) {
   out.clear();
   thread_local std::vector<ObstacleHit> hits;
-  world.query(p, range, t, hits);
+  world.query_among(p, range, t, neighbours.around(world, p, range), hits);
   for (const ObstacleHit& h : hits) {
     const Obstacle& o = world.obstacles()[h.index];
     out.push_back({SensedKind::Obstacle, h.index, &o.shape, world.offset(h.index, t), o.velocity, h.surface});
@@ -84,11 +144,12 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
     if (s.distance <= range) out.push_back({SensedKind::Boundary, e, &boundary[e], {}, {}, s});
   }
   // Other robots are moving discs to the sensor.
-  thread_local std::vector<std::uint32_t> near;
-  bodies.index.query(inflated(Aabb{p, p}, range), near);
-  for (std::uint32_t k : near) {
-    const std::uint32_t j = bodies.running[k];
-    if (j == i) continue;
+  // The packed centres first: most listed robots are beyond range + radius (a hair more, for
+  // the rounding), and the exact test below then needs no load of their shape.
+  const std::vector<Vec2>& centres = bodies.centres();
+  const double reach = (range + bodies.radius()) * (1.0 + 1e-9);
+  for (const std::uint32_t j : robots.around(bodies, p, range)) {
+    if (j == i || !bodies.in_world[j] || distance2(centres[j], p) > reach * reach) continue;
     const SurfacePoint s = closest_point(bodies.discs[j], p);
     if (s.distance > range) continue;
     out.push_back({SensedKind::Robot, j, &bodies.discs[j], {}, bodies.velocities[j], s});
@@ -99,7 +160,8 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
           const std::array<Shape, 4>& boundary, const RobotBodies& bodies, const VirtualObstacleBoard& board, double t) {
   thread_local std::vector<SensedObstacle> sensed;
   thread_local std::vector<VirtualObstacle> virtual_obstacles;
-  sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, sensed);
+  sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, a.neighbours,
+        a.robot_neighbours, sensed);
   board.query(i, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
   const Observation obs{.t = t,
                         .pose = a.state.pose,

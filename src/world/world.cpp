@@ -51,6 +51,7 @@ World::World(Aabb bounds, std::vector<Obstacle> obstacles, double cell_size)
     }
   }
   static_index_ = GridIndex(boxes, cell_size > 0.0 ? cell_size : auto_cell_size(boxes));
+  static_boxes_ = std::move(boxes);
 }
 
 SurfacePoint World::closest_point(std::uint32_t i, Vec2 p, double t) const {
@@ -84,17 +85,39 @@ Aabb query_box(Vec2 p, double range) {
 }  // namespace
 
 void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out) const {
+  thread_local std::vector<std::uint32_t> statics;
+  static_near(p, range, statics);
+  query_among(p, range, t, statics, out);
+}
+
+void World::static_near(Vec2 p, double reach, std::vector<std::uint32_t>& out) const {
+  const Aabb box = query_box(p, reach);
+  static_index_.query(box, out);
+  // The index answers for a square; keep what lies within the disc (the box's margin too): a
+  // third of the square's items are in its corners. Grid items are in obstacle order
+  // (static_ids_ increases), so the list stays sorted.
+  const double r = 0.5 * (box.max.x - box.min.x);
+  std::size_t kept = 0;
+  for (const std::uint32_t k : out) {
+    const Aabb& b = static_boxes_[k];
+    const double dx = std::max({b.min.x - p.x, 0.0, p.x - b.max.x});
+    const double dy = std::max({b.min.y - p.y, 0.0, p.y - b.max.y});
+    if (dx * dx + dy * dy <= r * r) out[kept++] = static_ids_[k];
+  }
+  out.resize(kept);
+}
+
+void World::query_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics,
+                        std::vector<ObstacleHit>& out) const {
   out.clear();
-  std::vector<std::uint32_t>& ids = grid_scratch();
-  static_index_.query(query_box(p, range), ids);
-  // Merge the grid's (sorted) static candidates with the (sorted) moving ones, so the hits
-  // come out in increasing obstacle index without a sort.
+  // Merge the (sorted) static candidates with the (sorted) moving ones, so the hits come out in
+  // increasing obstacle index without a sort.
   std::size_t a = 0;
   std::size_t b = 0;
-  while (a < ids.size() || b < moving_ids_.size()) {
+  while (a < statics.size() || b < moving_ids_.size()) {
     std::uint32_t i = 0;
-    if (b == moving_ids_.size() || (a < ids.size() && static_ids_[ids[a]] < moving_ids_[b])) {
-      i = static_ids_[ids[a++]];
+    if (b == moving_ids_.size() || (a < statics.size() && statics[a] < moving_ids_[b])) {
+      i = statics[a++];
     } else {
       i = moving_ids_[b++];
     }

@@ -20,6 +20,61 @@
 
 namespace forage {
 
+/// A robot's neighbour list (a Verlet list) of the world's static obstacles: those within the
+/// sensor range plus a skin of where it was taken. Until the robot has moved more than the skin
+/// from there, every static obstacle within its range is on the list, so sensing tests only
+/// those instead of querying the world's index each tick. Sensing gives the same hits with the
+/// list as without it (tests/sim/neighbour_list_test.cpp checks it against brute force).
+class NeighbourList {
+ public:
+  NeighbourList() = default;
+  /// skin [m] > 0; 0 turns the list off (each call queries the world).
+  explicit NeighbourList(double skin) : skin_(skin) {}
+  /// The static obstacles that may lie within range of p: the list, taken again when p has
+  /// left its skin or the range changed.
+  std::span<const std::uint32_t> around(const World& world, Vec2 p, double range);
+  double skin() const { return skin_; }
+  /// How many times the list was taken from the world.
+  std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  double skin_ = 0.0;
+  double range_ = -1.0;  // the list's range; negative: none taken yet
+  Vec2 centre_;
+  std::vector<std::uint32_t> statics_;
+  std::uint64_t rebuilds_ = 0;
+};
+
+struct RobotBodies;
+
+/// The same for the other robots, who move too: the list holds the robots within range plus
+/// the skin of where it was taken, and stays sound while this robot's displacement from there
+/// plus the bodies' drift since (RobotBodies::drift: the sum over ticks of the largest step any
+/// robot took) is within the skin. A robot that joins the world (RobotBodies::epoch) voids
+/// every list. The list is in robot order, as the index gives them.
+class RobotNeighbourList {
+ public:
+  RobotNeighbourList() = default;
+  explicit RobotNeighbourList(double skin) : skin_(skin) {}
+  std::span<const std::uint32_t> around(const RobotBodies& bodies, Vec2 p, double range);
+  std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  double skin_ = 0.0;
+  double range_ = -1.0;
+  Vec2 centre_;
+  double drift_at_ = 0.0;
+  std::uint64_t epoch_ = 0;
+  std::vector<std::uint32_t> robots_;
+  std::uint64_t rebuilds_ = 0;
+};
+
+/// The skin of a robot's neighbour list [m]: a tenth of the sensor range, at least a body
+/// diameter. It trades the list's length (the sensor's disc grows by (1 + skin/range)^2, 21%
+/// at a tenth) against how often it is taken again (every skin / (max speed * dt) ticks at
+/// most: 30 at the bench's 15 m range and 1 m/s in 0.05 s ticks).
+double neighbour_skin(const Scenario& scenario);
+
 /// A robot during a run: its state, its planner, and what the current tick decided.
 struct RobotAgent {
   DiffDriveState state;
@@ -37,6 +92,8 @@ struct RobotAgent {
   // Phase-2 results.
   bool moved = false;
   bool collided = false;
+  NeighbourList neighbours;             ///< of the world's static obstacles, for sensing
+  RobotNeighbourList robot_neighbours;  ///< of the other robots, for sensing
 
   Vec2 velocity() const { return from_angle(state.pose.yaw) * state.linear_speed(); }
 };
@@ -59,15 +116,32 @@ struct RobotBodies {
   std::vector<std::uint8_t> in_world;
   std::vector<std::uint32_t> running;  ///< the robots in the world, item k of index
   GridIndex index;
+  /// The sum, over the rebuilds, of the largest distance a body in the world moved since the
+  /// last one [m]: no two bodies have closed in on each other by more than twice its growth.
+  double drift = 0.0;
+  /// Counts the rebuilds at which a body joined the world (robot lists start again).
+  std::uint64_t epoch = 0;
 
   explicit RobotBodies(std::size_t n = 0) : discs(n), velocities(n), in_world(n, 1) {}
-  /// Re-indexes the robots with in_world set; cell [m] as Simulation uses it.
+  /// Re-indexes the robots with in_world set; cell [m] as Simulation uses it. Grows drift and
+  /// epoch from where the bodies were at the last rebuild.
   void rebuild(const Scenario& scenario);
+  /// The bodies' centres at the last rebuild, by robot (those in the world), packed for sensing.
+  const std::vector<Vec2>& centres() const { return last_; }
+  /// The largest body radius at the last rebuild [m].
+  double radius() const { return radius_; }
+
+ private:
+  std::vector<Vec2> last_;  // centres at the last rebuild
+  std::vector<std::uint8_t> last_in_world_;
+  double radius_ = 0.0;
 };
 
-/// What robot i at p senses at t: the world's obstacles, the edges, the other robots' bodies.
+/// What robot i at p senses at t: the world's obstacles (the static ones from its neighbour
+/// list), the edges, the other robots' bodies.
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,
-           Vec2 p, double range, double t, std::vector<SensedObstacle>& out);
+           Vec2 p, double range, double t, NeighbourList& neighbours, RobotNeighbourList& robots,
+           std::vector<SensedObstacle>& out);
 
 /// Phase 1 for robot i at t: sense, query the board, step the planner, track the target.
 void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world,

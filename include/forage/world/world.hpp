@@ -3,6 +3,7 @@
 // simulator and sensing see it; planners see an Observation (sensing/observation.hpp).
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "forage/geometry/shapes.hpp"
@@ -42,6 +43,15 @@ class World {
   /// moving ones are checked one by one (they are few in every scenario we know of).
   void query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out) const;
 
+  /// The static obstacles whose box lies within reach of p, in increasing index order: what
+  /// query(q, range, t) can return of them for any q within reach - range of p. A neighbour
+  /// list: sense from it until the robot has moved more than its skin (reach - range).
+  void static_near(Vec2 p, double reach, std::vector<std::uint32_t>& out) const;
+  /// query(p, range, t) with the static obstacles taken from `statics`, a static_near() list
+  /// whose reach covers p's range; the same hits, in the same order.
+  void query_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics,
+                   std::vector<ObstacleHit>& out) const;
+
   /// The smallest signed distance from p to any obstacle at time t, looking no further than
   /// range; returns range when nothing is closer.
   double clearance(Vec2 p, double range, double t) const;
@@ -50,6 +60,7 @@ class World {
   Aabb bounds_;
   std::vector<Obstacle> obstacles_;
   std::vector<std::uint32_t> static_ids_;  // grid item k is obstacle static_ids_[k]
+  std::vector<Aabb> static_boxes_;         // and its box
   std::vector<std::uint32_t> moving_ids_;
   GridIndex static_index_;
 };

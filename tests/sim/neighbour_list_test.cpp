@@ -1,0 +1,147 @@
+// Issue 14.1: a robot's neighbour list of static obstacles is sound. Sensing from it gives the
+// hits a full query gives, and both give every obstacle that brute force finds within range,
+// along random walks through worlds of every shape, with moving obstacles, whatever the skin.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "forage/sim/robot_step.hpp"
+
+namespace forage {
+namespace {
+
+/// A world of n random obstacles of every kind in [0, side]^2, a few of them moving.
+World mixed_world(std::uint64_t seed, std::size_t n, double side) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> at(0.0, side);
+  std::uniform_real_distribution<double> size(0.2, 3.0);
+  std::vector<Obstacle> obstacles;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 c{at(rng), at(rng)};
+    const double s = size(rng);
+    Obstacle o;
+    switch (k % 4) {
+      case 0: o.shape = Circle{c, s}; break;
+      case 1: o.shape = Wall{.points = {c, c + Vec2{3.0 * s, s}}, .thickness = 0.3}; break;
+      case 2: o.shape = Polygon{{c, c + Vec2{s, 0.0}, c + Vec2{0.5 * s, s}}}; break;
+      default: o.shape = Wall{.points = {c, c + Vec2{0.0, 20.0 * s}}, .thickness = 0.5}; break;  // long: many cells
+    }
+    if (k % 17 == 0) o.velocity = {0.3, -0.2};
+    obstacles.push_back(std::move(o));
+  }
+  return World({{0.0, 0.0}, {side, side}}, std::move(obstacles));
+}
+
+/// Every obstacle within range of p at t, by testing each one.
+std::vector<std::uint32_t> brute_force(const World& world, Vec2 p, double range, double t) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < world.obstacles().size(); ++i) {
+    if (world.closest_point(i, p, t).distance <= range) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(NeighbourList, SensesWhatAFullQueryAndBruteForceSenseAlongRandomWalks) {
+  const double range = 6.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const World world = mixed_world(seed, 400, 120.0);
+    for (const double skin : {0.0, 0.05, 0.6, 3.0}) {
+      NeighbourList list(skin);
+      std::mt19937_64 rng(seed * 31 + 7);
+      std::uniform_real_distribution<double> turn(-0.6, 0.6);
+      std::uniform_real_distribution<double> stride(0.0, 0.4);  // up to whole skins in one step
+      Vec2 p{60.0, 60.0};
+      double heading = 0.0;
+      std::vector<ObstacleHit> listed, full;
+      for (int step = 0; step < 600; ++step) {
+        heading += turn(rng);
+        p = p + from_angle(heading) * stride(rng);
+        p = {std::clamp(p.x, 1.0, 119.0), std::clamp(p.y, 1.0, 119.0)};
+        const double t = 0.05 * step;
+        world.query_among(p, range, t, list.around(world, p, range), listed);
+        world.query(p, range, t, full);
+        ASSERT_EQ(listed.size(), full.size()) << "seed " << seed << " skin " << skin << " step " << step;
+        std::vector<std::uint32_t> ids;
+        for (std::size_t k = 0; k < listed.size(); ++k) {
+          ASSERT_EQ(listed[k].index, full[k].index);
+          ASSERT_EQ(listed[k].surface.distance, full[k].surface.distance);
+          ASSERT_EQ(listed[k].surface.point, full[k].surface.point);
+          ids.push_back(listed[k].index);
+        }
+        ASSERT_EQ(ids, brute_force(world, p, range, t)) << "seed " << seed << " skin " << skin << " step " << step;
+      }
+      if (skin >= 0.6) {
+        EXPECT_LT(list.rebuilds(), 400u) << "skin " << skin << ": the list is taken again too often";
+      }
+    }
+  }
+}
+
+/// The robots other than i within range of p: brute force over every body in the world.
+std::vector<std::uint32_t> robots_in_range(const RobotBodies& bodies, std::uint32_t i, Vec2 p, double range) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t j = 0; j < bodies.discs.size(); ++j) {
+    if (j != i && bodies.in_world[j] && closest_point(bodies.discs[j], p).distance <= range) out.push_back(j);
+  }
+  return out;
+}
+
+TEST(RobotNeighbourList, SensesTheRobotsBruteForceFindsAsAllMoveLeaveJoinAndJump) {
+  Scenario s;
+  s.bounds = {{0.0, 0.0}, {80.0, 80.0}};
+  s.robot.radius = 0.3;
+  s.sensor.range = 5.0;
+  const std::size_t n = 300;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> at(0.0, 80.0), step(-0.15, 0.15), chance(0.0, 1.0);
+    RobotBodies bodies(n);
+    std::vector<Vec2> pos(n);
+    for (Vec2& q : pos) q = {at(rng), at(rng)};
+    std::vector<RobotNeighbourList> lists(n, RobotNeighbourList(neighbour_skin(s)));
+    std::uint64_t rebuilds = 0;
+    for (int tick = 0; tick < 200; ++tick) {
+      for (std::size_t j = 0; j < n; ++j) {
+        pos[j] = pos[j] + Vec2{step(rng), step(rng)};
+        if (chance(rng) < 0.001) pos[j] = {at(rng), at(rng)};  // a jump, as a late network sample makes
+        if (chance(rng) < 0.002) bodies.in_world[j] = bodies.in_world[j] ? 0 : 1;  // leaves, or comes back
+        bodies.discs[j] = Circle{pos[j], s.robot.radius};
+      }
+      bodies.rebuild(s);
+      for (std::uint32_t i = 0; i < n; i += 7) {
+        std::vector<std::uint32_t> sensed;
+        for (const std::uint32_t j : lists[i].around(bodies, pos[i], s.sensor.range)) {
+          if (j != i && bodies.in_world[j] && closest_point(bodies.discs[j], pos[i]).distance <= s.sensor.range) {
+            sensed.push_back(j);
+          }
+        }
+        ASSERT_EQ(sensed, robots_in_range(bodies, i, pos[i], s.sensor.range)) << "seed " << seed << " tick " << tick;
+      }
+    }
+    for (std::uint32_t i = 0; i < n; i += 7) rebuilds += lists[i].rebuilds();
+    EXPECT_LT(rebuilds, 43u * 200u) << "every list was taken again every tick";
+  }
+}
+
+TEST(NeighbourList, IsTakenAgainWhenTheRangeChanges) {
+  const World world = mixed_world(3, 200, 60.0);
+  NeighbourList list(1.0);
+  const Vec2 p{30.0, 30.0};
+  const auto near = std::vector<std::uint32_t>(list.around(world, p, 2.0).begin(), list.around(world, p, 2.0).end());
+  EXPECT_EQ(list.rebuilds(), 1u);
+  const auto far = list.around(world, p, 10.0);
+  EXPECT_EQ(list.rebuilds(), 2u);
+  EXPECT_GT(far.size(), near.size());
+}
+
+TEST(NeighbourList, TheSkinFollowsTheSensorAndTheBody) {
+  Scenario s;
+  s.sensor.range = 15.0;
+  s.robot.radius = 0.25;
+  EXPECT_DOUBLE_EQ(neighbour_skin(s), 1.5);
+  s.sensor.range = 1.0;
+  EXPECT_DOUBLE_EQ(neighbour_skin(s), 0.5);
+}
+
+}  // namespace
+}  // namespace forage
