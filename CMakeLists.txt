@@ -44,8 +44,19 @@ foreach(module IN LISTS FORAGE_CORE_MODULES)
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
   list(APPEND FORAGE_CORE_SOURCES ${sources})
 endforeach()
+# The planners' vector kernels (src/planning/simd/gaussian.hpp): each instruction set's
+# instantiation in a file of its own, compiled for it; a run-time dispatch picks one. xsimd is
+# header-only, so the core still links nothing.
+find_package(xsimd 8 REQUIRED)
+set(FORAGE_SIMD_DIR ${PROJECT_SOURCE_DIR}/src/planning/simd)
+list(APPEND FORAGE_CORE_SOURCES ${FORAGE_SIMD_DIR}/dispatch.cpp ${FORAGE_SIMD_DIR}/kernels_sse2.cpp
+     ${FORAGE_SIMD_DIR}/kernels_avx2.cpp)
+# No -mfma: the kernels give the same bits on both sets (gaussian.hpp).
+set_source_files_properties(${FORAGE_SIMD_DIR}/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
 add_library(forage_core ${FORAGE_CORE_SOURCES})
 add_library(forage::core ALIAS forage_core)
+# Its headers only: the package's target also asks to link xtl, which the kernels do not use.
+target_include_directories(forage_core SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_features(forage_core PUBLIC cxx_std_20)
 target_include_directories(forage_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,6 +1,7 @@
 #include "forage/planning/bfo.hpp"
 
 #include "forage/planning/safety.hpp"
+#include "simd/gaussian.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,20 +58,72 @@ double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
 }
 
 std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
+  // Rng::uniform, not std::uniform_real_distribution, whose algorithm the standard leaves to
+  // the library: the same seed gives the same candidates with any library. The angles first,
+  // in the generator's order, then their sines and cosines in one vector call.
+  thread_local std::vector<double> angle, sin, cos;
+  angle.resize(n);
+  sin.resize(n);
+  cos.resize(n);
+  for (double& a : angle) a = 2.0 * std::numbers::pi * rng.uniform();
+  simd::sincos(angle, sin, cos);
   std::vector<Vec2> out(n);
-  for (Vec2& c : out) {
-    // Rng::uniform, not std::uniform_real_distribution, whose algorithm the standard leaves to
-    // the library: the same seed gives the same candidates with any library.
-    c = p + from_angle(2.0 * std::numbers::pi * rng.uniform()) * step;
-  }
+  for (std::size_t k = 0; k < n; ++k) out[k] = p + Vec2{cos[k], sin[k]} * step;
   return out;
 }
+
+namespace {
+
+/// bfo_cost at p (points[0]) and at every candidate, in one pass. The discs (sensed circles,
+/// other robots, virtual obstacles) go to the vector kernel, the rest shape by shape; the sums
+/// may differ from bfo_cost's in the last bits, not more (tests/planning/bfo_test.cpp).
+void costs_at(std::span<const double> xs, std::span<const double> ys, const Observation& obs,
+              const BfoParams& params, std::span<double> out) {
+  thread_local simd::Discs discs;
+  thread_local std::vector<const SensedObstacle*> others;
+  discs.clear();
+  others.clear();
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (o.kind == SensedKind::Boundary) continue;  // as obstacle_cost_sum: the edges do not repel
+    if (const auto* c = std::get_if<Circle>(o.shape)) {
+      discs.add(c->center.x + o.offset.x, c->center.y + o.offset.y, c->radius);
+    } else {
+      others.push_back(&o);
+    }
+  }
+  for (const VirtualObstacle& v : obs.virtual_obstacles) discs.add(v.center.x, v.center.y, v.radius);
+  const double d_max2 = kNegligibleExponent / params.w_obstacle;
+  const simd::GaussianTerms terms{.h = params.h_obstacle,
+                                  .w = params.w_obstacle,
+                                  .cutoff2 = d_max2,
+                                  .goal_x = obs.goal.x,
+                                  .goal_y = obs.goal.y,
+                                  .h_goal = params.h_goal,
+                                  .w_goal = params.w_goal};
+  simd::gaussian_costs(xs, ys, discs, terms, out);
+  for (const SensedObstacle* o : others) {
+    for (std::size_t k = 0; k < xs.size(); ++k) out[k] += obstacle_cost(surface_distance(*o, {xs[k], ys[k]}), params, d_max2);
+  }
+}
+
+}  // namespace
 
 std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
                                        const BfoParams& params, const Scale& scale) {
   const Vec2 p = obs.pose.position;
-  auto cost = [&](Vec2 x) { return bfo_cost(x, obs, params); };
-  const double j_here = cost(p);
+  thread_local std::vector<double> xs, ys, costs;
+  const std::size_t n = candidates.size() + 1;
+  xs.resize(n);
+  ys.resize(n);
+  costs.resize(n);
+  xs[0] = p.x;
+  ys[0] = p.y;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    xs[k + 1] = candidates[k].x;
+    ys[k + 1] = candidates[k].y;
+  }
+  costs_at(xs, ys, obs, params, costs);
+  const double j_here = costs[0];
   const double d_here = distance(p, obs.goal);
   const double keep = obs.robot_radius + params.margin;
   // All the way to a candidate the body must keep half the margin, or at least not come closer
@@ -86,8 +139,9 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
   }
   std::vector<ScoredCandidate> out;
   out.reserve(candidates.size());
-  for (Vec2 c : candidates) {
-    ScoredCandidate s{c, cost(c) - j_here, distance(c, obs.goal) - d_here, true};
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Vec2 c = candidates[k];
+    ScoredCandidate s{c, costs[k + 1] - j_here, distance(c, obs.goal) - d_here, true};
     for (const auto& [o, extra] : near) {
       if (surface_distance(*o, c) < keep + extra || swept_surface_distance(*o, p, c) < keep_mid + extra) {
         s.safe = false;

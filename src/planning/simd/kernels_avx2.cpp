@@ -1,0 +1,10 @@
+// The kernels for AVX2: this file alone is compiled with that instruction set's flags.
+#include "kernels.hpp"
+
+namespace forage::simd {
+
+template void GaussianKernel::operator()<xsimd::avx2>(xsimd::avx2, const double*, const double*, std::size_t,
+                                                       const Discs&, const GaussianTerms&, double*) const;
+template void SinCosKernel::operator()<xsimd::avx2>(xsimd::avx2, const double*, std::size_t, double*, double*) const;
+
+}  // namespace forage::simd
