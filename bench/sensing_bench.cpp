@@ -1,4 +1,4 @@
-// Sensing (World::query within the 15 m sensor range) in worlds of 10^2 to 10^5 discs at the
+// Sensing (World::query within the 15 m sensor range) in worlds of 10^2 to 10^6 discs at the
 // same density: with the spatial index its cost depends on the discs near the robot, not on
 // how many the world holds, so it must stay flat.
 
@@ -8,6 +8,7 @@
 #include <random>
 
 #include "bench_worlds.hpp"
+#include "forage/sim/robot_step.hpp"
 
 namespace forage {
 namespace {
@@ -39,7 +40,40 @@ void BM_Sensing(benchmark::State& state) {
   time_queries(state, world, side, 15.0, rng);
   state.counters["obstacles"] = static_cast<double>(n);
 }
-BENCHMARK(BM_Sensing)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000);
+BENCHMARK(BM_Sensing)->Arg(100)->Arg(10000)->Arg(1000000);
+
+// Sensing as the simulator does it: a robot driving 0.1 m a tick (2 m/s in 0.05 s) through
+// the same worlds, its static obstacles from its neighbour list (sim/robot_step.hpp), taken
+// again from the index each time it has left its skin (1.5 m: a tenth of the range).
+void BM_SensingOnTheMove(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const double density = 0.005;
+  const double side = std::sqrt(static_cast<double>(n) / density);
+  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11));
+  std::mt19937_64 rng(3);
+  // 64 robots, each on a straight line from a random point, taking turns as in a swarm.
+  std::vector<Vec2> at(64), heading(64);
+  std::vector<NeighbourList> lists(64, NeighbourList(1.5));
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    at[k] = {side * static_cast<double>(rng() >> 11) * 0x1.0p-53, side * static_cast<double>(rng() >> 11) * 0x1.0p-53};
+    const double a = 6.283185307179586 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    heading[k] = Vec2{std::cos(a), std::sin(a)} * 0.1;
+  }
+  std::vector<ObstacleHit> hits;
+  std::size_t k = 0, seen = 0;
+  for (auto _ : state) {
+    const std::size_t r = k++ & 63;
+    at[r] = at[r] + heading[r];
+    if (at[r].x < 0.0 || at[r].y < 0.0 || at[r].x > side || at[r].y > side) heading[r] = heading[r] * -1.0;
+    world.query_among(at[r], 15.0, 0.0, lists[r].around(world, at[r], 15.0), hits);
+    seen += hits.size();
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["sensed_per_query"] = static_cast<double>(seen) / static_cast<double>(state.iterations());
+  state.counters["obstacles"] = static_cast<double>(n);
+}
+BENCHMARK(BM_SensingOnTheMove)->Arg(100)->Arg(10000)->Arg(1000000);
 
 // Sensing on an occupancy grid of 0.05 m cells, 20% of them blocked in 1 m blocks, from 200 x
 // 200 to 4,000 x 4,000 cells (10 m to 200 m a side), with a 5 m sensor: the distance transform

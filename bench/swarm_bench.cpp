@@ -3,6 +3,7 @@
 // advanced by one tick (sense, plan, track, integrate, collide), samples not recorded.
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 
@@ -13,11 +14,21 @@
 namespace forage {
 namespace {
 
+/// The process's peak resident memory so far [bytes] (Linux reports kilobytes).
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * static_cast<double>(u.ru_maxrss);
+}
+
 void BM_Swarm(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   const auto discs = static_cast<std::size_t>(state.range(1));
+  // 5,000 discs to the km^2: BM_Swarm/100000/50000 has ten times the robots and the discs on
+  // ten times the area of BM_Swarm/10000/5000.
+  const double side = 1000.0 * std::sqrt(static_cast<double>(discs) / 5000.0);
   const auto executor = io::make_parallel_executor(0);
-  Simulation sim(bench::swarm_scenario(robots, discs, 1000.0, 5), nullptr,
+  Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr,
                  {.executor = executor.get(), .record_every = 0});
   for (int k = 0; k < 20; ++k) sim.step();  // past the start, when every robot plans at once
   std::size_t steps = 0;
@@ -27,6 +38,7 @@ void BM_Swarm(benchmark::State& state) {
   }
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["robots"] = static_cast<double>(robots);
+  state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
 }
 BENCHMARK(BM_Swarm)
     ->Args({10, 5000})
@@ -35,6 +47,9 @@ BENCHMARK(BM_Swarm)
     ->Args({10000, 5000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// A 100,000-robot swarm at the same density (3.2 km a side): a handful of ticks, each about a
+// second on two cores. Its peak memory is the process's, with every benchmark before it.
+BENCHMARK(BM_Swarm)->Args({100000, 50000})->Iterations(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same at constant density: the world's side grows with sqrt(robots), so that each robot
 // senses as many robots and discs whatever the swarm size. Scaling here is the implementation's;
@@ -55,6 +70,7 @@ void BM_SwarmConstantDensity(benchmark::State& state) {
   state.counters["side_m"] = side;
 }
 BENCHMARK(BM_SwarmConstantDensity)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SwarmConstantDensity)->Arg(100000)->Iterations(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace forage
