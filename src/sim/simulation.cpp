@@ -51,45 +51,6 @@ void Simulation::rebuild_robot_index() {
   bodies_.rebuild(scenario_);
 }
 
-namespace {
-
-/// The bits of x spread to the even bits of the result (Morton order's interleave).
-std::uint64_t spread_bits(std::uint32_t x) {
-  std::uint64_t v = x;
-  v = (v | (v << 16)) & 0x0000FFFF0000FFFFULL;
-  v = (v | (v << 8)) & 0x00FF00FF00FF00FFULL;
-  v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0FULL;
-  v = (v | (v << 2)) & 0x3333333333333333ULL;
-  v = (v | (v << 1)) & 0x5555555555555555ULL;
-  return v;
-}
-
-}  // namespace
-
-void Simulation::order_robots() {
-  // Robots visited in the order of their cells along a Morton curve are neighbours in the world
-  // too: each one finds the obstacles, bodies and grid cells the one before it used still in
-  // cache (issue 14.1). Each robot's phase 1 and 2 depend on the state at t alone, so the order
-  // changes no result, only the speed.
-  const std::vector<std::uint32_t>& running = bodies_.running;
-  if (order_.size() == running.size() && tick_ % kReorderTicks != 0) return;
-  const Aabb& b = scenario_.bounds;
-  const double cell = std::max(0.5 * scenario_.sensor.range, scenario_.robot.radius);
-  auto coordinate = [cell](double x, double lo) {
-    return static_cast<std::uint32_t>(std::clamp(std::floor((x - lo) / cell), 0.0, 65535.0));
-  };
-  std::vector<std::uint64_t> keys;
-  keys.reserve(running.size());
-  for (const std::uint32_t i : running) {
-    const Vec2 p = agents_[i].state.pose.position;
-    const std::uint64_t morton = spread_bits(coordinate(p.x, b.min.x)) | (spread_bits(coordinate(p.y, b.min.y)) << 1);
-    keys.push_back((morton << 32) | i);  // the robot's index makes each key unique
-  }
-  std::sort(keys.begin(), keys.end());
-  order_.resize(keys.size());
-  for (std::size_t k = 0; k < keys.size(); ++k) order_[k] = static_cast<std::uint32_t>(keys[k] & 0xFFFFFFFFULL);
-}
-
 bool Simulation::step() {
   if (done()) return false;
   const double dt = scenario_.sim.dt;
@@ -97,14 +58,13 @@ bool Simulation::step() {
   const std::vector<std::uint32_t>& running = bodies_.running;
 
   // Phase 1: sense, plan and command from the state at t only.
-  order_robots();
-  for_each_index(options_.executor, order_.size(), [&](std::size_t k) {
-    plan(agents_[order_[k]], order_[k], scenario_, world_, boundary_, bodies_, *board_, t_);
+  for_each_index(options_.executor, running.size(), [&](std::size_t k) {
+    plan(agents_[running[k]], running[k], scenario_, world_, boundary_, bodies_, *board_, t_);
   });
 
   // Phase 2: integrate everyone and test each against the world at t + dt...
-  for_each_index(options_.executor, order_.size(),
-                 [&](std::size_t k) { advance(agents_[order_[k]], scenario_, world_, t_); });
+  for_each_index(options_.executor, running.size(),
+                 [&](std::size_t k) { advance(agents_[running[k]], scenario_, world_, t_); });
   ++tick_;
   const double t_prev = t_;
   t_ = static_cast<double>(tick_) * dt;

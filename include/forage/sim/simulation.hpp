@@ -52,17 +52,12 @@ class Simulation {
 
  private:
   void rebuild_robot_index();
-  /// order_: the running robots by the Morton code of their cell, taken again every
-  /// kReorderTicks or when the running set changed.
-  void order_robots();
-  static constexpr std::uint64_t kReorderTicks = 16;
 
   Scenario scenario_;
   World world_;
   std::unique_ptr<VirtualObstacleBoard> board_;
   std::vector<RobotAgent> agents_;
   SimOptions options_;
-  std::vector<std::uint32_t> order_;  // the order phases 1 and 2 visit the running robots in
   RobotBodies bodies_;  // each robot's body at t, what the others sense; bodies_.running: the running robots
   std::array<Shape, 4> boundary_;   // 1 m deep slabs just outside the bounds, sensed as walls
   Trace trace_;
