@@ -72,5 +72,27 @@ void BM_SwarmConstantDensity(benchmark::State& state) {
 BENCHMARK(BM_SwarmConstantDensity)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SwarmConstantDensity)->Arg(100000)->Iterations(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same on one thread, timed by CPU time: the cost per robot-step of the implementation,
+// which a shared machine's load disturbs far less than wall-clock time on every core. The
+// cost exponent (time per tick against robots, at constant density) is read from these.
+// 10,000 robots at 5,000 discs a km^2, as BM_Swarm/10000/5000.
+void BM_SwarmSerialConstantDensity(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 10000.0);
+  const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
+  Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr, {.executor = nullptr, .record_every = 0});
+  for (int k = 0; k < 20; ++k) sim.step();
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    sim.step();
+    steps += robots;
+  }
+  state.counters["cpu_us_per_robot_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["side_m"] = side;
+}
+BENCHMARK(BM_SwarmSerialConstantDensity)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSerialConstantDensity)->Arg(100000)->Iterations(5)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace forage
