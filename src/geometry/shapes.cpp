@@ -34,13 +34,7 @@ ChainClosest closest_on_chain(std::span<const Vec2> pts, Vec2 p, bool closed) {
   return best;
 }
 
-SurfacePoint closest_on_circle(const Circle& c, Vec2 p) {
-  const Vec2 d = p - c.center;
-  const double n = norm(d);
-  // At the centre every surface point is equally close; +x is the documented choice.
-  const Vec2 dir = n > 0.0 ? d / n : Vec2{1.0, 0.0};
-  return {c.center + c.radius * dir, n - c.radius};
-}
+SurfacePoint closest_on_circle(const Circle& c, Vec2 p) { return closest_point_on_circle(c.center, c.radius, p); }
 
 SurfacePoint closest_on_wall(const Wall& w, Vec2 p) {
   assert(!w.points.empty() && "a wall needs at least one point");

@@ -95,6 +95,7 @@ void RobotBodies::rebuild(const Scenario& scenario) {
   bool joined = last_.size() != discs.size();
   if (joined) {
     last_.assign(discs.size(), Vec2{});
+    radii_.assign(discs.size(), 0.0);
     last_in_world_.assign(discs.size(), 0);
   }
   double moved = 0.0;
@@ -115,6 +116,7 @@ void RobotBodies::rebuild(const Scenario& scenario) {
       joined = true;
     }
     last_[i] = c;
+    radii_[i] = disc.radius;
     last_in_world_[i] = 1;
   }
   // A NaN centre (never from the simulator; a DDS sample is checked before) voids every list.
@@ -150,7 +152,8 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
   const double reach = (range + bodies.radius()) * (1.0 + 1e-9);
   for (const std::uint32_t j : robots.around(bodies, p, range)) {
     if (j == i || !bodies.in_world[j] || distance2(centres[j], p) > reach * reach) continue;
-    const SurfacePoint s = closest_point(bodies.discs[j], p);
+    // closest_point(bodies.discs[j], p) to the bit, from the packed centre and radius.
+    const SurfacePoint s = closest_point_on_circle(centres[j], bodies.radii()[j], p);
     if (s.distance > range) continue;
     out.push_back({SensedKind::Robot, j, &bodies.discs[j], {}, bodies.velocities[j], s});
   }

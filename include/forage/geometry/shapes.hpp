@@ -66,6 +66,14 @@ bool inside_polygon(std::span<const Vec2> vertices, Vec2 p);
 double segments_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 
 SurfacePoint closest_point(const Shape& shape, Vec2 p);
+/// closest_point for a disc, to the bit, inline: for the loops that know they hold discs.
+inline SurfacePoint closest_point_on_circle(Vec2 center, double radius, Vec2 p) {
+  const Vec2 d = p - center;
+  const double n = norm(d);
+  // At the centre every surface point is equally close; +x is the documented choice.
+  const Vec2 dir = n > 0.0 ? d / n : Vec2{1.0, 0.0};
+  return {center + radius * dir, n - radius};
+}
 /// The least signed distance from the points of segment [a, b] to the shape: what a disc swept
 /// from a to b keeps from it. Exact for circles, walls and polygons; for a grid a lower bound
 /// within a quarter of a cell (samples a quarter cell apart, less the half spacing). Negative

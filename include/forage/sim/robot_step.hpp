@@ -128,11 +128,14 @@ struct RobotBodies {
   void rebuild(const Scenario& scenario);
   /// The bodies' centres at the last rebuild, by robot (those in the world), packed for sensing.
   const std::vector<Vec2>& centres() const { return last_; }
+  /// The bodies' radii at the last rebuild, by robot.
+  const std::vector<double>& radii() const { return radii_; }
   /// The largest body radius at the last rebuild [m].
   double radius() const { return radius_; }
 
  private:
   std::vector<Vec2> last_;  // centres at the last rebuild
+  std::vector<double> radii_;
   std::vector<std::uint8_t> last_in_world_;
   double radius_ = 0.0;
 };
