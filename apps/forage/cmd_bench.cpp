@@ -66,6 +66,7 @@ struct BenchArgs {
   int threads = 0;
   std::string shard = "0/1";
   std::string out;
+  std::string sensor;
   bool quiet = false;
 };
 
@@ -89,6 +90,7 @@ int bench(const BenchArgs& a) {
   options.shard = as_usage([&] { return io::parse_shard(a.shard); });
   options.threads = a.threads;
   options.out = a.out;
+  options.sensor = a.sensor;
   io::require_writable_directory(options.out);
   options.quiet = a.quiet;
   options.provenance = {command_line(), io::machine_description()};
@@ -116,6 +118,8 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::PositiveNumber);
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");
   cmd->add_option("--out", a->out, "Output directory; an existing one is resumed")->required();
+  cmd->add_option("--sensor", a->sensor,
+                  "Sensor of every scenario, overriding the files: omni, or lidar[KEY=VALUE,...] (forage run --help)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   return [cmd, a]() { return *cmd ? bench(*a) : -1; };
 }

@@ -23,6 +23,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   std::string out;
   std::string share;
+  std::string sensor;               // omni | lidar[KEY=VALUE,...]
   std::vector<std::string> params;  // KEY=VALUE
 };
 
@@ -49,10 +50,18 @@ int run(const RunOptions& opt, bool seed_given) {
   scenario.planner = apply_planner(scenario.planner, opt.planner, overrides);
   if (seed_given) scenario.sim.seed = opt.seed;
   if (!opt.share.empty()) scenario.swarm.share = opt.share == "on";
+  if (!opt.sensor.empty()) {
+    try {
+      scenario.sensor = io::parse_sensor_spec(opt.sensor, scenario.sensor);
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
   try {
     validate(scenario);
   } catch (const InputError& e) {
     std::string where = e.field() == "planner.name" ? "--planner" : e.field();
+    if (!opt.sensor.empty() && e.field().starts_with("sensor.")) where = "--sensor " + e.field().substr(7);
     for (const auto& [key, value] : overrides) {
       if (e.field() == "planner." + key) where = "--param " + key;
     }
@@ -92,6 +101,9 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Random seed, overriding the file")->check(seed_validator());
   cmd->add_option("--param", opt->params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
+  cmd->add_option("--sensor", opt->sensor,
+                  "Sensor, overriding the file: omni, or lidar[KEY=VALUE,...] with keys fov, rays, range, "
+                  "range_min, noise, dropout (e.g. lidar[fov=4.71,rays=720,noise=0.01])");
   cmd->add_option("--share", opt->share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));
   return [cmd, opt]() {

@@ -28,9 +28,15 @@ FollowRay follow_ray(const RangeScan& scan, double heading, double length) {
 
 
 Bug2Planner::Bug2Planner(const Bug2Params& params, const PlannerContext& context)
-    : params_(params), context_(context), guard_(context.scale) {}
+    : params_(params),
+      context_(context),
+      guard_(context.scale),
+      scan_memory_(kScanMemoryCell * context.scale.body(), kScanMemoryHorizon * context.scale.body_time()) {}
 
-PlanStep Bug2Planner::step(const Observation& obs) {
+PlanStep Bug2Planner::step(const Observation& observed) {
+  // Under a lidar, what it saw behind it as it turned counts too (planning/scan_memory.hpp).
+  Observation obs = observed;
+  obs.obstacles = scan_memory_.update(observed);
   PlanStep out = plan(obs);
   guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
   return out;

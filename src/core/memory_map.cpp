@@ -5,6 +5,8 @@
 #include <numbers>
 #include <queue>
 
+#include "forage/geometry/grid_walk.hpp"
+
 namespace forage {
 
 MemoryMap::MemoryMap(const Aabb& bounds, double resolution)
@@ -139,6 +141,103 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
     }
   }
   return true;
+}
+
+bool MemoryMap::assign_obstacle_flags(std::int32_t ix, std::int32_t iy, std::uint8_t flags,
+                                      std::vector<MapCell>* fresh) {
+  if (!inside(ix, iy)) return false;
+  constexpr std::uint8_t kObstacle = kMapSolid | kMapTight | kMapRoomy;
+  const std::uint8_t had = this->flags(ix, iy);
+  const auto want = static_cast<std::uint8_t>((had & ~kObstacle) | (flags & kObstacle));
+  if (want == had) return false;
+  // add() makes the tile and grows the box of flagged cells; a cell that only loses flags had a tile.
+  if (want & ~had) add(ix, iy, static_cast<std::uint8_t>(want & ~had));
+  tiles_[tile_key(ix / kTile, iy / kTile)][static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)] = want;
+  if (fresh != nullptr) fresh->push_back({.ix = ix, .iy = iy, .flags = want});
+  return true;
+}
+
+float MemoryMap::log_odds(std::int32_t ix, std::int32_t iy) const {
+  if (!inside(ix, iy)) return 0.0f;
+  const auto it = evidence_.find(tile_key(ix / kTile, iy / kTile));
+  if (it == evidence_.end()) return 0.0f;
+  return it->second[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+}
+
+void MemoryMap::integrate_scan(const Observation& obs, double keep, double noise_margin, std::vector<MapCell>* fresh) {
+  const Vec2 p = obs.pose.position;
+  const double h = resolution_;
+  const double view = view_range(obs.scan.range_max);
+  // Cells whose occupancy flipped, as (ix, iy).
+  thread_local std::vector<std::pair<std::int32_t, std::int32_t>> flipped;
+  flipped.clear();
+  auto evidence = [&](std::int32_t ix, std::int32_t iy, float delta) {
+    std::vector<float>& tile = evidence_[tile_key(ix / kTile, iy / kTile)];
+    if (tile.empty()) tile.assign(kTile * kTile, 0.0f);
+    float& l = tile[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+    const bool was = l >= kLogOddsOccupied;
+    l = std::clamp(l + delta, -kLogOddsMax, kLogOddsMax);
+    if ((l >= kLogOddsOccupied) != was) flipped.emplace_back(ix, iy);
+  };
+  std::size_t returned = 0;  // obstacles[returned] is the next finite return's point
+  for (std::size_t k = 0; k < obs.scan.ranges.size(); ++k) {
+    const double r = obs.scan.ranges[k];
+    if (r == -std::numeric_limits<double>::infinity()) continue;  // too close: no evidence either way
+    const bool finite = std::isfinite(r);
+    const bool moving = finite && returned < obs.obstacles.size() && is_moving(obs.obstacles[returned]);
+    if (finite) ++returned;
+    const Vec2 u = from_angle(obs.pose.yaw + obs.scan.angle(k));
+    const bool hit = finite && r <= view;
+    const double end = std::min(finite ? r : obs.scan.range_max, view);
+    const auto hit_cell = cell_of(p + u * end);
+    walk_grid_cells(bounds_.min, h, nx_, ny_, p, u, 0.0, end, [&](std::int64_t cx, std::int64_t cy, double) {
+      const auto ix = static_cast<std::int32_t>(cx), iy = static_cast<std::int32_t>(cy);
+      if (hit && std::pair{ix, iy} == hit_cell) return false;
+      evidence(ix, iy, kLogOddsMiss);
+      add(ix, iy, kMapSeen, fresh);
+      return true;
+    });
+    if (hit && !moving) evidence(hit_cell.first, hit_cell.second, kLogOddsHit);
+  }
+  if (flipped.empty()) return;
+  // The flags within reach of a flipped cell follow from the occupied cells within reach of them.
+  const double solid = obs.robot_radius - h * std::numbers::sqrt2 - noise_margin;
+  const double tight = obs.robot_radius + 0.5 * h;
+  const double roomy = keep + 0.5 * h;
+  const auto reach = static_cast<std::int32_t>(std::ceil(roomy / h));
+  std::int32_t x0 = nx_, y0 = ny_, x1 = -1, y1 = -1;
+  for (const auto& [ix, iy] : flipped) {
+    x0 = std::min(x0, ix - reach);
+    y0 = std::min(y0, iy - reach);
+    x1 = std::max(x1, ix + reach);
+    y1 = std::max(y1, iy + reach);
+  }
+  const std::int32_t w = x1 - x0 + 1, hgt = y1 - y0 + 1;
+  thread_local std::vector<std::uint8_t> marked;
+  marked.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(hgt), 0);
+  for (const auto& [ix, iy] : flipped) {
+    for (std::int32_t y = iy - reach; y <= iy + reach; ++y) {
+      for (std::int32_t x = ix - reach; x <= ix + reach; ++x) marked[static_cast<std::size_t>((y - y0) * w + (x - x0))] = 1;
+    }
+  }
+  for (std::int32_t y = y0; y <= y1; ++y) {
+    for (std::int32_t x = x0; x <= x1; ++x) {
+      if (!marked[static_cast<std::size_t>((y - y0) * w + (x - x0))] || !inside(x, y)) continue;
+      double d2 = std::numeric_limits<double>::infinity();
+      for (std::int32_t oy = y - reach; oy <= y + reach; ++oy) {
+        for (std::int32_t ox = x - reach; ox <= x + reach; ++ox) {
+          if (log_odds(ox, oy) < kLogOddsOccupied) continue;
+          d2 = std::min(d2, h * h * static_cast<double>((ox - x) * (ox - x) + (oy - y) * (oy - y)));
+        }
+      }
+      const double d = std::sqrt(d2);
+      std::uint8_t f = 0;
+      if (d < roomy) f |= kMapRoomy;
+      if (d < tight) f |= kMapTight;
+      if (d <= solid) f |= kMapSolid;
+      assign_obstacle_flags(x, y, f, fresh);
+    }
+  }
 }
 
 void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {

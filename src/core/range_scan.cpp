@@ -10,43 +10,8 @@ namespace forage {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// The first t >= 0 with |o + t u - c| <= r for o outside the circle; infinity if none.
-double ray_circle(Vec2 o, Vec2 u, Vec2 c, double r) {
-  const Vec2 m = o - c;
-  const double b = dot(u, m);
-  const double disc = b * b - (norm2(m) - r * r);
-  if (disc < 0.0) return kInf;
-  const double t = -b - std::sqrt(disc);
-  return t >= 0.0 ? t : kInf;
-}
 
 }  // namespace
-
-double ray_capsule(Vec2 o, Vec2 u, const Capsule& c) {
-  const Vec2 d = o - closest_point_on_segment(o, c.a, c.b);
-  if (norm2(d) <= c.radius * c.radius) return dot(u, d) <= 0.0 ? 0.0 : kInf;
-  // Outside: the first entry is the nearest crossing of an end circle or of a side of the slab
-  // between them (every such crossing is a point of the capsule).
-  double t = std::min(ray_circle(o, u, c.a, c.radius), ray_circle(o, u, c.b, c.radius));
-  const Vec2 ab = c.b - c.a;
-  const double len = norm(ab);
-  if (len > 0.0) {
-    const Vec2 e = ab / len;
-    const double den = cross(e, u);
-    if (std::abs(den) > 1e-12) {
-      const double off = cross(e, o - c.a);
-      for (const double side : {-c.radius, c.radius}) {
-        const double s = (side - off) / den;  // cross(e, o + s u - a) = side
-        if (s < 0.0 || s >= t) continue;
-        const double along = dot(e, o + u * s - c.a);
-        if (along >= 0.0 && along <= len) t = s;
-      }
-    }
-  }
-  return t;
-}
 
 void obstacle_capsules(const SensedObstacle& o, double inflation, std::vector<Capsule>& out) {
   const Vec2 off = o.offset;

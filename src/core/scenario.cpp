@@ -296,6 +296,36 @@ double Scenario::yaw_of(std::size_t i) const {
   return angle_of(goal_of(i) - robots[i].start);
 }
 
+std::string_view to_string(SensorModel model) { return model == SensorModel::Lidar ? "lidar" : "omni"; }
+
+namespace {
+
+void validate_sensor(const SensorParams& s) {
+  require_size(s.range, "sensor.range");
+  if (s.model != SensorModel::Lidar) return;
+  constexpr double kTwoPi = 6.283185307179586;
+  require_finite(s.fov, "sensor.fov");
+  if (!(s.fov > 0.0 && s.fov <= kTwoPi + 1e-12)) {
+    throw InputError("sensor.fov", "must be in (0, 2 pi] radians, got " + num(s.fov));
+  }
+  if (s.rays < 1 || s.rays > kMaxLidarRays) {
+    throw InputError("sensor.rays", "must be a whole number in [1, " + std::to_string(kMaxLidarRays) + "], got " +
+                                        std::to_string(s.rays));
+  }
+  require_non_negative(s.range_min, "sensor.range_min");
+  if (!(s.range_min < s.range)) {
+    throw InputError("sensor.range_min", "must be < sensor.range (" + num(s.range) + "), got " + num(s.range_min));
+  }
+  require_non_negative(s.noise, "sensor.noise");
+  if (!(s.noise <= 0.1 * s.range)) {
+    throw InputError("sensor.noise", "must be <= sensor.range / 10 (" + num(0.1 * s.range) + "), got " + num(s.noise));
+  }
+  require_non_negative(s.dropout, "sensor.dropout");
+  if (!(s.dropout <= 0.9)) throw InputError("sensor.dropout", "must be in [0, 0.9], got " + num(s.dropout));
+}
+
+}  // namespace
+
 World make_world(const Scenario& scenario) {
   // Cells of half the sensor range: a sensing query then visits about 5 x 5 cells whatever the
   // obstacles' sizes; smaller obstacles than that would let the automatic choice go finer.
@@ -317,7 +347,7 @@ void validate(const Scenario& s) {
   require_positive(s.robot.wheel_base, "robot.wheel_base");
   require_positive(s.robot.max_wheel_speed, "robot.max_wheel_speed");
   require_positive(s.robot.max_wheel_accel, "robot.max_wheel_accel");
-  require_size(s.sensor.range, "sensor.range");
+  validate_sensor(s.sensor);
 
   validate_planner(s.planner, scale_of(s));
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -186,6 +187,62 @@ double signed_distance(const Shape& shape, Vec2 p) {
   if (const auto* c = std::get_if<Circle>(&shape)) return norm(p - c->center) - c->radius;
   // One code path with closest_point for the rest, for the same reason.
   return closest_point(shape, p).distance;
+}
+
+namespace {
+
+/// The first t >= 0 with |o + t u - c| <= r for o outside the circle; infinity if none.
+double ray_circle(Vec2 o, Vec2 u, Vec2 c, double r) {
+  const Vec2 m = o - c;
+  const double b = dot(u, m);
+  const double disc = b * b - (norm2(m) - r * r);
+  if (disc < 0.0) return kInf;
+  const double t = -b - std::sqrt(disc);
+  return t >= 0.0 ? t : kInf;
+}
+
+}  // namespace
+
+double ray_capsule(Vec2 o, Vec2 u, const Capsule& c) {
+  const Vec2 d = o - closest_point_on_segment(o, c.a, c.b);
+  if (norm2(d) <= c.radius * c.radius) return dot(u, d) <= 0.0 ? 0.0 : kInf;
+  // Outside: the first entry is the nearest crossing of an end circle or of a side of the slab
+  // between them (every such crossing is a point of the capsule).
+  double t = std::min(ray_circle(o, u, c.a, c.radius), ray_circle(o, u, c.b, c.radius));
+  const Vec2 ab = c.b - c.a;
+  const double len = norm(ab);
+  if (len > 0.0) {
+    const Vec2 e = ab / len;
+    const double den = cross(e, u);
+    if (std::abs(den) > 1e-12) {
+      const double off = cross(e, o - c.a);
+      for (const double side : {-c.radius, c.radius}) {
+        const double s = (side - off) / den;  // cross(e, o + s u - a) = side
+        if (s < 0.0 || s >= t) continue;
+        const double along = dot(e, o + u * s - c.a);
+        if (along >= 0.0 && along <= len) t = s;
+      }
+    }
+  }
+  return t;
+}
+
+double ray_shape(const Shape& shape, Vec2 o, Vec2 u, double range) {
+  double t = kInf;
+  if (const auto* c = std::get_if<Circle>(&shape)) {
+    t = ray_capsule(o, u, {c->center, c->center, c->radius});
+  } else if (const auto* w = std::get_if<Wall>(&shape)) {
+    for (std::size_t i = 0; i + 1 < w->points.size(); ++i) {
+      t = std::min(t, ray_capsule(o, u, {w->points[i], w->points[i + 1], 0.5 * w->thickness}));
+    }
+  } else if (const auto* g = std::get_if<Polygon>(&shape)) {
+    if (inside_polygon(g->points, o)) return 0.0;
+    const std::size_t n = g->points.size();
+    for (std::size_t i = 0; i < n; ++i) t = std::min(t, ray_capsule(o, u, {g->points[i], g->points[(i + 1) % n], 0.0}));
+  } else if (const auto* grid = std::get_if<Grid>(&shape)) {
+    return ray_grid(*grid, o, u, 0.0, range);
+  }
+  return t <= range ? t : kInf;
 }
 
 Aabb bounding_box(const Shape& shape) {

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "forage/planning/registry.hpp"
+#include "forage/planning/rng.hpp"
 
 namespace forage {
 
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// SplitMix64 (Steele, Lea & Flood 2014): decorrelates the per-robot seeds of one scenario seed.
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
@@ -15,6 +19,18 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
+}
+
+/// A stream of its own for each robot's lidar (noise and dropouts), apart from its planner's:
+/// mixed with this constant, omni runs, which draw nothing, keep every byte they had.
+constexpr std::uint64_t kSensorStream = 0x6c69646172ULL;  // "lidar"
+
+/// A standard normal deviate (Box-Muller), from the run's own generator: the same seed gives the
+/// same noise with any library.
+double gaussian(Rng& rng) {
+  const double u1 = 1.0 - rng.uniform();  // (0, 1]: log() stays finite
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 /// Runs body(i) for i in [0, n) on the executor, or serially without one.
@@ -44,6 +60,11 @@ struct Simulation::Agent {
   std::vector<MapCell> mapped;
   bool local_minimum = false;
   double clearance_at_t = 0.0;  // to true obstacles, within the sensor range
+  // The lidar's generator and its last scan (what the planner was given).
+  Rng sensor_rng;
+  std::vector<double> ranges;
+  std::vector<Vec2> hit_points;
+  std::vector<Shape> hit_discs;
   // Phase-2 results.
   bool moved = false;
   bool collided = false;
@@ -79,6 +100,7 @@ Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> 
                                  .seed = mix_seed(scenario_.sim.seed, i),
                                  .bounds = scenario_.bounds};
     a.planner = make_planner(scenario_.planner, context);
+    a.sensor_rng = Rng(mix_seed(scenario_.sim.seed ^ kSensorStream, i));
     RobotTrace& rt = trace_.robots[i];
     rt.name = scenario_.robots[i].name;
     rt.goal = a.goal;
@@ -135,11 +157,86 @@ void Simulation::sense(std::size_t i, std::vector<SensedObstacle>& out) const {
   }
 }
 
+LaserScan Simulation::scan(std::size_t i, std::vector<SensedObstacle>& out) {
+  Agent& a = agents_[i];
+  const SensorParams& s = scenario_.sensor;
+  const Vec2 p = a.state.pose.position;
+  const Aabb& b = world_.bounds();
+  constexpr double kTwoPi = 6.283185307179586;
+  // All round, the last ray stops an increment short of the first; otherwise both edges of the
+  // field of view are rays (LaserScan's angle_max = angle_min + (n - 1) angle_increment).
+  const bool all_round = s.fov >= kTwoPi - 1e-9;
+  const double increment = s.rays < 2 ? 0.0 : s.fov / (all_round ? s.rays : s.rays - 1);
+  const LaserScan scan{.angle_min = s.rays < 2 ? 0.0 : -0.5 * s.fov,
+                       .angle_increment = increment,
+                       .range_min = s.range_min,
+                       .range_max = s.range,
+                       .noise = s.noise};
+  const auto rays = static_cast<std::size_t>(s.rays);
+  a.ranges.assign(rays, 0.0);
+  a.hit_points.clear();
+  a.hit_discs.clear();
+  out.clear();
+  for (std::size_t k = 0; k < rays; ++k) {
+    const Vec2 u = from_angle(a.state.pose.yaw + scan.angle(k));
+    const RayHit hit = world_.ray_cast(p, u, s.range, t_);
+    double d = hit.distance;
+    SensedObstacle met{.kind = SensedKind::Obstacle, .id = hit.index};
+    if (std::isfinite(d)) met.velocity = world_.obstacles()[hit.index].velocity;
+    // The arena's edges are walls too: the ray leaves the bounds where it meets one.
+    const double exits[4] = {u.y < 0.0 ? (b.min.y - p.y) / u.y : kInfinity, u.x > 0.0 ? (b.max.x - p.x) / u.x : kInfinity,
+                             u.y > 0.0 ? (b.max.y - p.y) / u.y : kInfinity, u.x < 0.0 ? (b.min.x - p.x) / u.x : kInfinity};
+    for (std::uint32_t e = 0; e < 4; ++e) {
+      if (exits[e] < d && exits[e] <= s.range) {
+        d = std::max(exits[e], 0.0);
+        met = {.kind = SensedKind::Boundary, .id = e};
+      }
+    }
+    robot_index_.walk_ray(p, u, std::min(d, s.range), [&](std::uint32_t m) {
+      const std::uint32_t j = running_[m];
+      if (j == i) return d;
+      const Circle& c = std::get<Circle>(robot_discs_[j]);
+      const double t = ray_capsule(p, u, {c.center, c.center, c.radius});
+      if (t < d && t <= s.range) {
+        d = t;
+        met = {.kind = SensedKind::Robot, .id = j, .velocity = agents_[j].velocity()};
+      }
+      return d;
+    });
+    // The draws do not depend on what the ray met, so a robot's noise stream is fixed by the
+    // seed and the tick alone.
+    const bool dropped = s.dropout > 0.0 && a.sensor_rng.uniform() < s.dropout;
+    const double noise = s.noise > 0.0 ? s.noise * gaussian(a.sensor_rng) : 0.0;
+    double range = kInfinity;
+    if (std::isfinite(d) && !dropped) {
+      range = d + noise;
+      if (range > s.range) range = kInfinity;
+      else if (range < s.range_min) range = -kInfinity;
+    }
+    a.ranges[k] = range;
+    if (!std::isfinite(range)) continue;
+    if (met.kind != SensedKind::Robot) met.id = static_cast<std::uint32_t>(k);
+    const Vec2 point = p + u * range;
+    met.surface = {point, range};
+    a.hit_points.push_back(point);
+    a.hit_discs.push_back(Circle{point, 0.0});
+    out.push_back(met);
+  }
+  // The discs are all in place now: point at them.
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].shape = &a.hit_discs[k];
+  LaserScan done = scan;
+  done.ranges = a.ranges;
+  return done;
+}
+
 void Simulation::plan(std::size_t i) {
   Agent& a = agents_[i];
   thread_local std::vector<SensedObstacle> sensed;
   thread_local std::vector<VirtualObstacle> virtual_obstacles;
-  sense(i, sensed);
+  const bool lidar = scenario_.sensor.model == SensorModel::Lidar;
+  LaserScan laser;
+  if (lidar) laser = scan(i, sensed);
+  else sense(i, sensed);
   board_->query(static_cast<std::uint32_t>(i), a.state.pose.position, scenario_.sensor.range, virtual_obstacles);
   const Observation obs{.t = t_,
                         .pose = a.state.pose,
@@ -149,6 +246,8 @@ void Simulation::plan(std::size_t i) {
                         .robot_radius = scenario_.robot.radius,
                         .sensor_range = scenario_.sensor.range,
                         .obstacles = sensed,
+                        .scan = laser,
+                        .hit_points = a.hit_points,
                         .virtual_obstacles = virtual_obstacles,
                         .shared_map = board_->map_known_by(static_cast<std::uint32_t>(i))};
   PlanStep plan = a.planner->step(obs);
@@ -159,8 +258,12 @@ void Simulation::plan(std::size_t i) {
   a.mapped = std::move(plan.mapped);
   a.command = track(a.state, plan.target, plan.max_speed, scenario_.robot, TrackingParams::for_robot(scenario_.robot));
   double clearance = scenario_.sensor.range;
-  for (const SensedObstacle& o : sensed) {
-    if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);
+  if (lidar) {
+    clearance = world_.clearance(a.state.pose.position, clearance, t_);  // the truth, not the scan
+  } else {
+    for (const SensedObstacle& o : sensed) {
+      if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);
+    }
   }
   a.clearance_at_t = clearance - scenario_.robot.radius;
 }

@@ -80,17 +80,24 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
 void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh) {
   const Vec2 p = obs.pose.position;
   const std::size_t before = fresh.size();
-  // Map again once the robot has moved a body diameter: the view changes little in less.
   const double body = context_.scale.body();
-  if (!mapped_once_ || distance(p, mapped_at_) >= body) {
+  if (obs.lidar()) {
+    remember_scan(obs, fresh);
+  } else if (!mapped_once_ || distance(p, mapped_at_) >= body) {
+    // Map again once the robot has moved a body diameter: the view changes little in less.
     map_.sense(obs, obs.robot_radius + params_.margin, &fresh);
     mapped_once_ = true;
     mapped_at_ = p;
   }
-  for (std::size_t k = before; k < fresh.size(); ++k) note_change(fresh[k].ix, fresh[k].iy, true);
+  for (std::size_t k = before; k < fresh.size(); ++k) {
+    // Under the lidar the scan marks seen ground too, and clears what it unlearns: both only
+    // make ways cheaper, taken in at the next refresh.
+    if (fresh[k].flags & (kMapSolid | kMapTight | kMapRoomy)) note_change(fresh[k].ix, fresh[k].iy, true);
+    else seen_changed_ = true;
+  }
   // What it has seen, every two body diameters: ground known to be free is cheaper than ground
   // assumed free. Only up to a diameter short of the range, where the view is sure.
-  if (!seen_once_ || distance(p, seen_at_) >= 2.0 * body) {
+  if (!obs.lidar() && (!seen_once_ || distance(p, seen_at_) >= 2.0 * body)) {
     map_.see(p, std::max(obs.sensor_range - body, 0.5 * obs.sensor_range), &fresh);
     seen_once_ = true;
     seen_at_ = p;
@@ -114,6 +121,23 @@ void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh)
       vos_changed_ = true;
     }
   }
+}
+
+void SwbfoPlanner::remember_scan(const Observation& obs, std::vector<MapCell>& fresh) {
+  // Every tick would mark the same cells again: once the robot has moved half a cell or turned
+  // a tenth of a radian, and at least once a second while it stands (moving things go by).
+  const Vec2 p = obs.pose.position;
+  if (mapped_once_ && distance(p, mapped_at_) < 0.5 * map_.resolution() &&
+      std::abs(wrap_angle(obs.pose.yaw - mapped_yaw_)) < 0.1 && obs.t - mapped_time_ < 1.0) {
+    return;
+  }
+  // Four standard deviations of the range noise, and the 2% of a cell a grid's ray stops short.
+  const double noise_margin = 4.0 * obs.scan.noise + 0.02 * obs.robot_radius;
+  map_.integrate_scan(obs, obs.robot_radius + params_.margin, noise_margin, &fresh);
+  mapped_once_ = true;
+  mapped_at_ = p;
+  mapped_yaw_ = obs.pose.yaw;
+  mapped_time_ = obs.t;
 }
 
 void SwbfoPlanner::note_change(std::int32_t ix, std::int32_t iy, bool own) {

@@ -114,7 +114,10 @@ Vec2 follow_direction_sided(Vec2 p, Vec2 c, double clearance, double wanted, dou
 }
 
 TangentBugPlanner::TangentBugPlanner(const TangentBugParams& params, const PlannerContext& context)
-    : params_(params), context_(context), guard_(context.scale) {}
+    : params_(params),
+      context_(context),
+      guard_(context.scale),
+      scan_memory_(kScanMemoryCell * context.scale.body(), kScanMemoryHorizon * context.scale.body_time()) {}
 
 void TangentBugPlanner::start_following(const Observation& obs, const RangeScan& scan, bool obstacle_on_right) {
   const Vec2 p = obs.pose.position;
@@ -261,7 +264,10 @@ PlanStep TangentBugPlanner::drive(const Observation& obs, Vec2 target, std::stri
   return out;
 }
 
-PlanStep TangentBugPlanner::step(const Observation& obs) {
+PlanStep TangentBugPlanner::step(const Observation& observed) {
+  // Under a lidar, what it saw behind it as it turned counts too (planning/scan_memory.hpp).
+  Observation obs = observed;
+  obs.obstacles = scan_memory_.update(observed);
   PlanStep out = plan(obs);
   guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
   return out;

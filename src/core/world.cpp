@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <variant>
 
 namespace forage {
@@ -106,6 +107,21 @@ void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out)
                                : closest_point(i, p, t);
     if (s.distance <= range) out.push_back({i, s});
   }
+}
+
+RayHit World::ray_cast(Vec2 p, Vec2 u, double range, double t) const {
+  RayHit best{std::numeric_limits<double>::infinity(), 0};
+  auto consider = [&](std::uint32_t i, Vec2 origin) {
+    // Looking no further than the nearest hit so far also bounds a grid's sphere tracing.
+    const double s = ray_shape(obstacles_[i].shape, origin, u, std::min(range, best.distance));
+    if (s < best.distance || (s == best.distance && i < best.index)) best = {s, i};
+  };
+  static_index_.walk_ray(p, u, range, [&](std::uint32_t k) {
+    consider(static_ids_[k], p);
+    return best.distance;
+  });
+  for (const std::uint32_t i : moving_ids_) consider(i, p - offset(i, t));
+  return best;
 }
 
 double World::clearance(Vec2 p, double range, double t) const {

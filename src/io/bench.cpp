@@ -38,7 +38,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Key = std::tuple<std::string, std::string, std::uint64_t>;
 
-Key key_of(const BenchRow& r) { return {r.scenario, r.planner, r.seed}; }
+Key key_of(const BenchRow& r) { return {r.scenario, run_label(r), r.seed}; }
 
 /// CPU time of the calling thread [s]: one run's cost, whatever the other workers do.
 double thread_cpu_seconds() {
@@ -139,6 +139,7 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
   std::map<std::string, std::filesystem::path> names;
   for (const auto& file : options.scenarios) {
     Scenario s = load_scenario(file);
+    if (!options.sensor.empty()) s.sensor = parse_sensor_spec(options.sensor, s.sensor);
     if (auto [it, fresh] = names.emplace(s.name, file); !fresh) {
       throw ScenarioError(file.string(), "name", 0, 0,
                           "scenario name '" + s.name + "' is also the name of " + it->second.string() +
@@ -199,7 +200,8 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
                  .min_clearance = r.min_clearance,
                  .steps = trace.robots[i].steps,
                  .cpu_seconds = cpu,
-                 .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt};
+                 .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt,
+                 .sensor = sensor_spec(s.sensor)};
     if (optimal[i] && *optimal[i] > 0.0) {
       // BARN's optimal time and score (the challenge's run.py, 2022-2023 rule).
       const double t_opt = *optimal[i] / s.robot.max_wheel_speed;
@@ -308,7 +310,9 @@ BenchSummary run_bench(const BenchOptions& options) {
   const std::vector<BenchJob> all = bench_jobs(scenarios.size(), options.planners.size(), options.seeds, options.shard);
   std::vector<BenchJob> pending;
   for (const BenchJob& j : all) {
-    if (!recorded.count({scenarios[j.scenario].scenario.name, options.planners[j.planner], j.seed})) {
+    const Scenario& sc = scenarios[j.scenario].scenario;
+    if (!recorded.count(key_of({.scenario = sc.name, .planner = options.planners[j.planner], .seed = j.seed,
+                                .sensor = sensor_spec(sc.sensor)}))) {
       pending.push_back(j);
     }
   }

@@ -68,7 +68,7 @@ std::vector<BenchCell> bench_cells(std::span<const BenchRow> rows, bool by_suite
       const std::string suite = suite_of(r.scenario);
       if (suites[suite].size() > 1) key = suite;
     }
-    Acc& a = acc[{key, r.planner}];
+    Acc& a = acc[{key, run_label(r)}];
     a.runs.insert({r.scenario, r.seed});
     a.scenarios.insert(r.scenario);
     ++a.cell.robots;
@@ -171,8 +171,8 @@ std::string bench_report(std::span<const BenchRow> rows, const Provenance& prove
   for (const BenchRow& r : rows) {
     seeds.insert(r.seed);
     scenarios.insert(r.scenario);
-    planners.insert(r.planner);
-    runs.insert({r.scenario, r.planner, r.seed});
+    planners.insert(run_label(r));
+    runs.insert({r.scenario, run_label(r), r.seed});
   }
   std::string out = "# Bench report\n\n";
   out += fmt::format("- Command: `{}`\n", provenance.command);

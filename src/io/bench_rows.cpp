@@ -17,8 +17,9 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 17;
-constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score and scen_optimal_length
+constexpr std::size_t kColumns = 18;
+constexpr std::size_t kColumnsV2 = 17;  // without sensor
+constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score and scen_optimal_length, sensor
 
 void put_text(std::string& out, const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) {
@@ -126,6 +127,8 @@ std::string format_row(const BenchRow& r) {
   put_real(out, r.cpu_seconds);
   out += ',';
   put_optional(out, r.scen_optimal_length);
+  out += ',';
+  put_text(out, r.sensor);
   out += '\n';
   return out;
 }
@@ -133,8 +136,12 @@ std::string format_row(const BenchRow& r) {
 std::string row_result(const BenchRow& r) {
   std::string out = result_part(r);
   put_optional(out, r.scen_optimal_length);
+  out += ',';
+  put_text(out, r.sensor);
   return out;
 }
+
+std::string run_label(const BenchRow& row) { return row.sensor == "omni" ? row.planner : row.planner + " @" + row.sensor; }
 
 RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   RunsFile out;
@@ -147,12 +154,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   std::string joined;
   for (std::size_t k = 0; k < header.fields.size(); ++k) joined += (k ? "," : "") + header.fields[k];
   const bool v1 = joined == kRunsHeaderV1;
-  const std::size_t columns = v1 ? kColumnsV1 : kColumns;
-  if (joined != kRunsHeader && !v1) {
+  const bool v2 = joined == kRunsHeaderV2;
+  const std::size_t columns = v1 ? kColumnsV1 : v2 ? kColumnsV2 : kColumns;
+  if (joined != kRunsHeader && !v1 && !v2) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
   out.header_end = header.end;
-  out.old_header = v1;
+  out.old_header = v1 || v2;
   std::size_t pos = header.end;
   int line = 1;
   std::unordered_map<std::string, int> first_line;
@@ -202,8 +210,12 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     if (!parse_number(f[12 + o], r.steps)) bad("steps: not a count: '" + f[12 + o] + "'");
     real(13 + o, "cpu_seconds", r.cpu_seconds);
     if (!v1) optional_real(16, "scen_optimal_length", r.scen_optimal_length);
+    if (!v1 && !v2) {
+      if (f[17].empty()) bad("sensor: empty");
+      r.sensor = f[17];
+    }
     // A run's robot once: a repeated row would count twice in every rate and interval.
-    std::string key = r.scenario + '\0' + r.planner + '\0' + f[2] + '\0' + r.robot;
+    std::string key = r.scenario + '\0' + run_label(r) + '\0' + f[2] + '\0' + r.robot;
     if (const auto [it, fresh] = first_line.try_emplace(std::move(key), line); !fresh) {
       bad("duplicate row: scenario " + r.scenario.substr(0, 60) + ", planner " + r.planner.substr(0, 20) + ", seed " +
           f[2] + ", robot " + r.robot.substr(0, 60) + " is also at line " + std::to_string(it->second));
@@ -222,6 +234,7 @@ void sort_rows(std::vector<BenchRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(), [](const BenchRow& a, const BenchRow& b) {
     if (a.scenario != b.scenario) return a.scenario < b.scenario;
     if (a.planner != b.planner) return a.planner < b.planner;
+    if (a.sensor != b.sensor) return a.sensor < b.sensor;
     return a.seed < b.seed;
   });
 }

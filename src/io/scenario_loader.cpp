@@ -281,7 +281,7 @@ constexpr std::string_view kWallKeys[] = {"type", "points", "thickness", "veloci
 constexpr std::string_view kPolygonKeys[] = {"type", "points", "velocity"};
 constexpr std::string_view kRobotSpecKeys[] = {"name", "start", "yaw", "goal"};
 constexpr std::string_view kRobotKeys[] = {"radius", "wheel_base", "max_wheel_speed", "max_wheel_accel"};
-constexpr std::string_view kSensorKeys[] = {"range"};
+constexpr std::string_view kSensorKeys[] = {"model", "range", "fov", "rays", "range_min", "noise", "dropout"};
 constexpr std::string_view kSwarmKeys[] = {"share", "comm_range", "latency"};
 constexpr std::string_view kSimKeys[] = {"dt", "max_time", "goal_tolerance", "seed"};
 
@@ -429,7 +429,20 @@ Scenario read_scenario(const Reader& r, const YAML::Node& root) {
   if (auto f = m.get("sensor")) {
     const Map sensor = r.map(*f);
     r.only(sensor, kSensorKeys);
-    read_number(r, sensor, "range", &s.sensor.range);
+    if (auto model = sensor.get("model")) {
+      const std::string name = r.string(*model);
+      const std::optional<SensorModel> kind = sensor_model_named(name);
+      if (!kind) r.fail(*model, "must be omni or lidar, got " + describe(model->node));
+      s.sensor.model = *kind;
+    }
+    for (const Map::Entry& e : sensor.entries()) {
+      if (e.key == "model") continue;
+      // The lidar's keys say nothing of an omni sensor: given there, they are a mistake.
+      if (e.key != "range" && s.sensor.model != SensorModel::Lidar) r.fail(e.value, "only for model: lidar");
+      if (const std::string error = set_sensor_key(s.sensor, e.key, r.number(e.value)); !error.empty()) {
+        r.fail(e.value, error);
+      }
+    }
   }
   if (auto f = m.get("planner")) s.planner = read_planner(r, *f);
   if (auto f = m.get("swarm")) {
@@ -552,6 +565,80 @@ ScenarioError::ScenarioError(std::string file, std::string field, int line, int 
       line_(line),
       column_(column),
       message_(message) {}
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+std::optional<SensorModel> sensor_model_named(std::string_view name) {
+  if (name == "omni") return SensorModel::Omni;
+  if (name == "lidar") return SensorModel::Lidar;
+  return std::nullopt;
+}
+
+std::string set_sensor_key(SensorParams& sensor, std::string_view key, double value) {
+  if (key == "rays") {
+    // Checked here, before the cast: a huge or fractional count has no int to hold it.
+    if (!(value >= 1.0 && value <= kMaxLidarRays) || value != std::floor(value)) {
+      return "must be a whole number in [1, " + std::to_string(kMaxLidarRays) + "], got " + number_text(value);
+    }
+    sensor.rays = static_cast<int>(value);
+    return {};
+  }
+  double* field = key == "range"       ? &sensor.range
+                  : key == "fov"       ? &sensor.fov
+                  : key == "range_min" ? &sensor.range_min
+                  : key == "noise"     ? &sensor.noise
+                  : key == "dropout"   ? &sensor.dropout
+                                       : nullptr;
+  if (field == nullptr) return "unknown sensor key (known: range, fov, rays, range_min, noise, dropout)";
+  *field = value;
+  return {};
+}
+
+std::string sensor_spec(const SensorParams& s) {
+  if (s.model == SensorModel::Omni) return "omni";
+  std::string out = "lidar[fov=" + number_text(s.fov) + ",rays=" + std::to_string(s.rays);
+  if (s.range_min != 0.0) out += ",range_min=" + number_text(s.range_min);
+  if (s.noise != 0.0) out += ",noise=" + number_text(s.noise);
+  if (s.dropout != 0.0) out += ",dropout=" + number_text(s.dropout);
+  return out + "]";
+}
+
+SensorParams parse_sensor_spec(std::string_view spec, SensorParams base, const std::string& field) {
+  const std::size_t open = spec.find('[');
+  const std::string name(spec.substr(0, open));
+  const std::optional<SensorModel> model = sensor_model_named(name);
+  if (!model) throw InputError(field, "must be omni or lidar[KEY=VALUE,...], got '" + shown(std::string(spec)) + "'");
+  base.model = *model;
+  if (open == std::string_view::npos) return base;
+  if (spec.back() != ']') throw InputError(field, "a list of keys must end with ']', got '" + shown(std::string(spec)) + "'");
+  std::string_view rest = spec.substr(open + 1, spec.size() - open - 2);
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    const std::size_t eq = item.find('=');
+    const std::string key(item.substr(0, eq));
+    const std::string where = field + " " + key;
+    if (eq == std::string_view::npos) throw InputError(where, "must be KEY=VALUE");
+    if (key != "range" && *model != SensorModel::Lidar) throw InputError(where, "only for lidar");
+    const std::string text(item.substr(eq + 1));
+    double value = 0.0;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
+      throw InputError(where, "must be a finite number, got '" + shown(text) + "'");
+    }
+    if (const std::string error = set_sensor_key(base, key, value); !error.empty()) throw InputError(where, error);
+  }
+  return base;
+}
 
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   const Reader reader(file);

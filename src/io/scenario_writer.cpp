@@ -151,7 +151,16 @@ std::string scenario_yaml(const Scenario& s) {
   }
   {
     Section sensor(e, "sensor");
-    sensor.number("range", s.sensor.range, SensorParams{}.range);
+    const SensorParams d;
+    if (s.sensor.model != d.model) sensor.key("model") << std::string(to_string(s.sensor.model));
+    sensor.number("range", s.sensor.range, d.range);
+    if (s.sensor.model == SensorModel::Lidar) {
+      sensor.number("fov", s.sensor.fov, d.fov);
+      if (s.sensor.rays != d.rays) sensor.key("rays") << std::to_string(s.sensor.rays);
+      sensor.number("range_min", s.sensor.range_min, d.range_min);
+      sensor.number("noise", s.sensor.noise, d.noise);
+      sensor.number("dropout", s.sensor.dropout, d.dropout);
+    }
   }
   const PlannerConfig default_planner;
   if (s.planner.name != default_planner.name || !s.planner.params.empty()) {

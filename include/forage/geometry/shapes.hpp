@@ -93,6 +93,25 @@ inline constexpr std::int32_t kGridDepthSearch = 64;
 /// nearest cell leaves it; one heading towards it hits at 0.
 double ray_grid(const Grid& grid, Vec2 o, Vec2 u, double inflation, double range);
 double signed_distance(const Shape& shape, Vec2 p);
+
+/// A circle of `radius` swept along the segment [a, b] (a == b: a circle): every shape but a
+/// grid, grown by any radius, is a union of these (a polygon's edges with radius 0 are its
+/// boundary).
+struct Capsule {
+  Vec2 a;
+  Vec2 b;
+  double radius = 0.0;  ///< [m]
+};
+
+/// Distance along the unit direction u from o to the capsule; infinity if the ray misses. From
+/// inside the capsule a ray that heads deeper in (towards the core segment) is blocked at 0 and
+/// one that heads out is free, so a robot that has come too close still sees the way out.
+double ray_capsule(Vec2 o, Vec2 u, const Capsule& c);
+
+/// The first t in [0, range] at which o + t u (u a unit vector) meets the shape, +inf if none:
+/// what a range finder at o measures. From inside a circle, wall or polygon the ray is blocked
+/// at 0; a grid hits within 2% of a cell before its surface (ray_grid).
+double ray_shape(const Shape& shape, Vec2 o, Vec2 u, double range);
 Aabb bounding_box(const Shape& shape);
 /// The shape moved by offset.
 Shape translated(const Shape& shape, Vec2 offset);

@@ -47,9 +47,21 @@ struct BenchRow {
   std::uint64_t steps = 0;               ///< ticks the robot was active
   double cpu_seconds = 0.0;              ///< thread CPU time of the whole run, on every robot's row [s]
   std::optional<double> scen_optimal_length;  ///< [m]; a MovingAI task's own octile length (--scen), else none
+  /// The sensor the run used: "omni", or the --sensor spec it ran with ("lidar[fov=4.71,...]").
+  std::string sensor = "omni";
 };
 
+/// What a row's run is told apart by besides its scenario and seed: its planner, and its sensor
+/// unless omni ("swbfo @lidar[fov=4.71]"). The report's planner column, and part of the key of
+/// resume and merge, so omni and lidar runs of one scenario sit side by side in one report.
+std::string run_label(const BenchRow& row);
+
 inline constexpr std::string_view kRunsHeader =
+    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
+    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length,sensor";
+/// The header of a runs.csv written before the sensor column: still read (sensor omni), and
+/// rewritten with the new header before a bench appends to it.
+inline constexpr std::string_view kRunsHeaderV2 =
     "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
     "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length";
 /// The header of a runs.csv written before time_ratio, score and scen_optimal_length: still
@@ -71,7 +83,7 @@ struct RunsFile {
   std::vector<std::size_t> ends;  ///< byte offset just past each row's line
   std::size_t header_end = 0;     ///< byte offset just past the header line; 0 = empty file
   bool torn = false;              ///< the text ends with an unterminated line, left out of rows
-  bool old_header = false;        ///< written with kRunsHeaderV1
+  bool old_header = false;        ///< written with kRunsHeaderV1 or kRunsHeaderV2
 };
 
 /// Parses runs.csv text. Throws ScenarioError (file, line) for a wrong header or a bad row
@@ -214,6 +226,9 @@ struct BenchOptions {
   int threads = 0;   ///< worker threads, >= 1; 0 = one per core
   Shard shard;
   std::filesystem::path out;
+  /// Every scenario's sensor replaced by this spec (parse_sensor_spec: "lidar[fov=4.71,...]");
+  /// empty: each file's own.
+  std::string sensor;
   bool quiet = false;  ///< no progress on stderr
   Provenance provenance;
 };

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,21 @@ Scenario load_scenario(const std::filesystem::path& path);
 /// directory keeps as scenario.yaml, so that it loads from anywhere. Text without grids comes
 /// back unchanged.
 std::string with_absolute_grid_paths(std::string_view text, const Scenario& scenario);
+
+/// The sensor model of a name ("omni", "lidar"); none for any other.
+std::optional<SensorModel> sensor_model_named(std::string_view name);
+/// Sets one key of a sensor (range, fov, rays, range_min, noise, dropout) from a number; returns
+/// what is wrong ("" when it was set): an unknown key, or rays that are not a whole number in
+/// range. The rest is checked by validate().
+std::string set_sensor_key(SensorParams& sensor, std::string_view key, double value);
+/// A sensor as given on the command line, "omni" or "lidar[KEY=VALUE,...]" (e.g.
+/// "lidar[fov=4.71,rays=720,noise=0.01]"), over base: the keys not given keep base's values
+/// (the range, say). Throws InputError naming field and what is wrong; validate() checks values.
+SensorParams parse_sensor_spec(std::string_view spec, SensorParams base, const std::string& field = "--sensor");
+
+/// The spec of a sensor, as parse_sensor_spec reads it back: "omni", or "lidar[fov=F,rays=N]"
+/// with range_min, noise and dropout when not 0 (the range is the scenario's own).
+std::string sensor_spec(const SensorParams& sensor);
 
 /// The largest scenario file read [bytes]: 16 MiB, far above any scenario of the stated
 /// limits written by hand or by `forage generate`, and small enough to parse in seconds.

@@ -21,6 +21,7 @@
 #include "forage/planning/planner.hpp"
 #include "forage/planning/range_scan.hpp"
 #include "forage/planning/safety.hpp"
+#include "forage/planning/scan_memory.hpp"
 
 namespace forage {
 
@@ -71,6 +72,7 @@ class Bug2Planner final : public LocalPlanner {
   Bug2Params params_;
   PlannerContext context_;
   StepGuard guard_;
+  ScanMemory scan_memory_;
   bool started_ = false;
   Vec2 m_start_;
   bool following_ = false;

@@ -79,6 +79,28 @@ class MemoryMap {
   /// keep = body radius + margin. Cells that gained a flag are appended to fresh (if given).
   void sense(const Observation& obs, double keep, std::vector<MapCell>* fresh);
 
+  /// Lidar: takes in the observation's scan as log-odds evidence of occupancy (Thrun, Burgard &
+  /// Fox, Probabilistic Robotics, 2005, ch. 9; Moravec & Elfes 1985): each cell a ray crosses
+  /// before its return gains free evidence (and is seen), the cell of the return occupied
+  /// evidence, both clamped, so what noise, dropouts and moving things put there is unlearnt by
+  /// later scans. A return from something moving (another robot, a moving obstacle) is no
+  /// evidence of occupancy. The flags round each cell whose occupancy changed are then derived
+  /// from the occupied cells' centres, d the distance from a cell's centre to the nearest one:
+  /// roomy d < keep + h/2, tight d < r + h/2, and solid only when d <= r - h sqrt(2) - noise_margin
+  /// [m] (every point of the cell within r of every point of the occupied cell, less the noise):
+  /// a solid cell is then in collision wherever in the occupied cell the return truly was, which
+  /// keeps the unreachable test sound. Solid, tight and roomy may be cleared again; seen and
+  /// closed stay. Cells whose flags changed are appended to fresh (if given).
+  void integrate_scan(const Observation& obs, double keep, double noise_margin, std::vector<MapCell>* fresh);
+  /// Lidar: the log-odds of cell (ix, iy) being occupied; 0 when it has no evidence.
+  float log_odds(std::int32_t ix, std::int32_t iy) const;
+  /// Log-odds added by a return in a cell, by a ray through it, their bounds, and the least
+  /// log-odds of an occupied cell: two returns more than rays through make a cell occupied.
+  static constexpr float kLogOddsHit = 0.85f;
+  static constexpr float kLogOddsMiss = -0.4f;
+  static constexpr float kLogOddsMax = 3.5f;
+  static constexpr float kLogOddsOccupied = 1.2f;
+
   /// Flags as seen every cell whose centre is within range of p; appends the newly seen to fresh.
   void see(Vec2 p, double range, std::vector<MapCell>* fresh);
 
@@ -105,6 +127,10 @@ class MemoryMap {
   std::unordered_map<std::int64_t, Tile> tiles_;
   std::int32_t min_x_ = std::numeric_limits<std::int32_t>::max(), min_y_ = std::numeric_limits<std::int32_t>::max();
   std::int32_t max_x_ = std::numeric_limits<std::int32_t>::min(), max_y_ = std::numeric_limits<std::int32_t>::min();
+  /// Sets the solid, tight and roomy flags of a cell to those of `flags` (keeping the rest);
+  /// true, and the cell appended to fresh, when that changed it.
+  bool assign_obstacle_flags(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::vector<MapCell>* fresh);
+  std::unordered_map<std::int64_t, std::vector<float>> evidence_;  // lidar's log-odds, by tile
   // Obstacles (by kind and id) that were once wholly within range: nothing more to learn of them.
   std::unordered_set<std::uint64_t> complete_;
 };

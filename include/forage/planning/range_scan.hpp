@@ -13,19 +13,6 @@
 
 namespace forage {
 
-/// A circle of `radius` swept along the segment [a, b] (a == b: a circle): every obstacle
-/// shape, grown by the scan's inflation, is a union of these.
-struct Capsule {
-  Vec2 a;
-  Vec2 b;
-  double radius = 0.0;  ///< [m]
-};
-
-/// Distance along the unit direction u from o to the capsule; infinity if the ray misses. From
-/// inside the capsule a ray that heads deeper in (towards the core segment) is blocked at 0 and
-/// one that heads out is free, so a robot that has come too close still sees the way out.
-double ray_capsule(Vec2 o, Vec2 u, const Capsule& c);
-
 /// The capsules of a sensed obstacle grown by `inflation` [m]: a circle is one, a wall one per
 /// segment, a polygon one per edge (its interior is not needed: a ray from outside enters
 /// through an edge).

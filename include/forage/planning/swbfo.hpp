@@ -100,6 +100,8 @@ class SwbfoPlanner final : public LocalPlanner {
   double stopping_speed(const Observation& obs) const;
   void refresh_field(const Observation& obs);
   void note_change(std::int32_t ix, std::int32_t iy, bool own);
+  /// Lidar: the scan into the map's occupancy evidence (MemoryMap::integrate_scan).
+  void remember_scan(const Observation& obs, std::vector<MapCell>& fresh);
   bool way_touched() const;
   std::optional<Vec2> choose_down_field(const Observation& obs, Rng& rng);
   void close_way(const Observation& obs, std::vector<MapCell>& fresh);
@@ -133,6 +135,8 @@ class SwbfoPlanner final : public LocalPlanner {
   double field_time_ = 0.0;
   bool mapped_once_ = false;
   Vec2 mapped_at_;
+  double mapped_yaw_ = 0.0;
+  double mapped_time_ = 0.0;
   std::size_t shared_read_ = 0;      // how much of obs.shared_map has been merged
   std::vector<VirtualObstacle> known_vos_;
   std::vector<Vec2> last_candidates_;

@@ -39,6 +39,7 @@
 #include "forage/planning/planner.hpp"
 #include "forage/planning/range_scan.hpp"
 #include "forage/planning/safety.hpp"
+#include "forage/planning/scan_memory.hpp"
 
 namespace forage {
 
@@ -148,6 +149,7 @@ class TangentBugPlanner final : public LocalPlanner {
   TangentBugParams params_;
   PlannerContext context_;
   StepGuard guard_;
+  ScanMemory scan_memory_;
   Mode mode_ = Mode::ToGoal;
   double h_min_ = -1.0;       // least heuristic distance since motion-to-goal began; < 0: none yet
   bool obstacle_on_right_ = true;

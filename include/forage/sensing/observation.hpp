@@ -67,6 +67,22 @@ struct MapCell {
   double t = 0.0;           ///< [s]
 };
 
+/// A laser scan, as ROS's sensor_msgs/LaserScan: ray i points at the heading plus angle_min + i
+/// angle_increment; ranges[i] is its return [m], +inf for none (nothing within range_max, or
+/// a dropout) and -inf for a return nearer than range_min (REP 117).
+struct LaserScan {
+  double angle_min = 0.0;        ///< first ray, from the heading [rad]
+  double angle_increment = 0.0;  ///< between rays [rad]
+  double range_min = 0.0;        ///< [m]
+  double range_max = 0.0;        ///< [m]
+  /// The range noise's standard deviation the sensor is rated for [m]: a datasheet's figure, not
+  /// in sensor_msgs, for planners that must stay sound under noise.
+  double noise = 0.0;
+  std::span<const double> ranges;
+
+  double angle(std::size_t i) const { return angle_min + angle_increment * static_cast<double>(i); }
+};
+
 struct Observation {
   double t = 0.0;                 ///< [s]
   Pose pose;
@@ -75,12 +91,22 @@ struct Observation {
   Vec2 goal;                      ///< [m]
   double robot_radius = 0.5;      ///< own body radius [m]
   double sensor_range = 15.0;     ///< [m]
+  /// Omni: every obstacle within the sensor range, its true shape. Lidar: one point obstacle (a
+  /// circle of radius 0) per return, at its hit point, of the kind of what the ray met and with
+  /// its velocity, as a tracker on the scan would tell; never a true shape.
   std::span<const SensedObstacle> obstacles;
+  /// Lidar only (empty with omni): the scan, and the world-frame point of each finite return in
+  /// ray order.
+  LaserScan scan;
+  std::span<const Vec2> hit_points;
   /// The virtual obstacles this robot knows of whose rim lies within the sensor range.
   std::span<const VirtualObstacle> virtual_obstacles;
   /// Every map cell the swarm has shared with this robot, in the order it learnt them (its own
   /// among them). The list only grows, so a planner may remember how far it has read.
   std::span<const MapCell> shared_map;
+
+  /// Whether the sensor is a lidar: the obstacles are then the scan's points.
+  bool lidar() const { return !scan.ranges.empty(); }
 };
 
 }  // namespace forage

@@ -56,6 +56,8 @@ class Simulation {
   struct Agent;
 
   void sense(std::size_t i, std::vector<SensedObstacle>& out) const;
+  /// The lidar's scan of robot i at t; out gets one point obstacle per return.
+  LaserScan scan(std::size_t i, std::vector<SensedObstacle>& out);
   void plan(std::size_t i);
   void advance(std::size_t i);
   void rebuild_robot_index();

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,9 +17,28 @@
 
 namespace forage {
 
+/// What the robots sense. Omni is the thesis's model: the exact shape of every obstacle within
+/// range, all round, through walls. Lidar is a 2-D laser scanner: rays over a field of view
+/// centred on the heading, each returning the first thing it meets, with noise and dropouts
+/// (sensing/observation.hpp, LaserScan); no planner then sees a shape.
+enum class SensorModel : std::uint8_t { Omni, Lidar };
+
+/// Most rays a lidar may cast per scan: ten times a 0.25-degree scanner all round; bounds the
+/// work and memory of a scan.
+inline constexpr int kMaxLidarRays = 16384;
+
 struct SensorParams {
-  double range = 15.0;  ///< obstacles whose surface is within this distance are seen [m], > 0
+  SensorModel model = SensorModel::Omni;  ///< omni (the thesis's) or lidar
+  double range = 15.0;  ///< omni: obstacles whose surface is within this distance are seen; lidar: longest return [m], > 0
+  double fov = 4.71238898038469;  ///< lidar: field of view centred on the heading [rad], (0, 2 pi]; 3 pi / 2 (270 degrees, BARN's laser)
+  int rays = 720;                 ///< lidar: rays over the field of view, 1..kMaxLidarRays; more resolve narrower gaps far off, cost linearly
+  double range_min = 0.0;         ///< lidar: a return nearer than this is reported as too close (-inf) [m], [0, range)
+  double noise = 0.0;             ///< lidar: standard deviation of the Gaussian range noise [m], [0, range / 10]
+  double dropout = 0.0;           ///< lidar: the chance that a ray returns nothing, [0, 0.9]
 };
+
+/// "omni" or "lidar".
+std::string_view to_string(SensorModel model);
 
 struct SwarmParams {
   bool share = true;                  ///< publish virtual obstacles to the other robots

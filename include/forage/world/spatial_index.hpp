@@ -6,10 +6,14 @@
 // flooding the grid. Queries are const and thread-safe: an item that lies in several cells is
 // reported only from the cell holding the lower-left corner of its overlap with the query.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
+#include "forage/geometry/grid_walk.hpp"
 #include "forage/geometry/shapes.hpp"
 
 namespace forage {
@@ -25,6 +29,15 @@ class GridIndex {
   /// Appends to out the index of every item whose box overlaps query, each once, in
   /// increasing order. out is cleared first. An inverted query (min > max) is empty.
   void query(const Aabb& query, std::vector<std::uint32_t>& out) const;
+
+  /// Walks the ray o + s u (u a unit vector), s in [0, length], through the grid (Amanatides &
+  /// Woo, "A Fast Voxel Traversal Algorithm", 1987): visit(i) for every overflow item, then for
+  /// the items of each cell the ray crosses, cell by cell along it. visit returns how far a hit
+  /// may still matter (the nearest hit so far, or length); the walk ends at the first cell that
+  /// begins beyond it. An item binned in several cells may be visited more than once. The cost
+  /// is the cells crossed up to the nearest hit and their items, not the items of the grid.
+  template <class Visit>
+  void walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const;
 
   std::size_t size() const { return boxes_.size(); }
   double cell_size() const { return cell_size_; }
@@ -42,5 +55,36 @@ class GridIndex {
   std::vector<std::uint32_t> overflow_;
   std::vector<std::uint8_t> single_cell_;  // 1: the item is binned in one cell only
 };
+
+template <class Visit>
+void GridIndex::walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const {
+  for (const std::uint32_t i : overflow_) length = std::min(length, visit(i));
+  if (nx_ == 0) return;
+  // Clip [0, length] to the grid's box (Liang & Barsky); a ray that misses it meets no item.
+  const double lo[2] = {origin_.x, origin_.y};
+  const double hi[2] = {origin_.x + static_cast<double>(nx_) * cell_size_, origin_.y + static_cast<double>(ny_) * cell_size_};
+  const double from[2] = {o.x, o.y};
+  const double dir[2] = {u.x, u.y};
+  double t0 = 0.0;
+  double t1 = length;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (dir[axis] == 0.0) {
+      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return;
+      continue;
+    }
+    double ta = (lo[axis] - from[axis]) / dir[axis];
+    double tb = (hi[axis] - from[axis]) / dir[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  // Items are binned by their boxes, so an item the ray meets at s lies in the cell the ray
+  // crosses at s: once a cell begins beyond the nearest hit, no later one can hold a nearer.
+  walk_grid_cells(origin_, cell_size_, nx_, ny_, o, u, t0, t1, [&](std::int64_t cx, std::int64_t cy, double exit) {
+    const std::int64_t c = cy * nx_ + cx;
+    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) length = std::min(length, visit(cell_items_[k]));
+    return exit <= length;
+  });
+}
 
 }  // namespace forage

@@ -22,6 +22,12 @@ struct ObstacleHit {
   SurfacePoint surface;     ///< closest point at the query time, and signed distance to it
 };
 
+/// What a ray met first.
+struct RayHit {
+  double distance = 0.0;    ///< along the ray [m]; +inf: nothing within the range
+  std::uint32_t index = 0;  ///< index into World::obstacles(), when distance is finite
+};
+
 class World {
  public:
   World() = default;
@@ -41,6 +47,11 @@ class World {
   /// in increasing index order. out is cleared first. Static obstacles go through the grid;
   /// moving ones are checked one by one (they are few in every scenario we know of).
   void query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out) const;
+
+  /// The first obstacle the ray p + s u (u a unit vector) meets at time t, s in [0, range]:
+  /// static obstacles through the grid's cells along the ray, moving ones one by one. Its cost
+  /// is the cells crossed up to the hit and the obstacles in them.
+  RayHit ray_cast(Vec2 p, Vec2 u, double range, double t) const;
 
   /// The smallest signed distance from p to any obstacle at time t, looking no further than
   /// range; returns range when nothing is closer.
