@@ -161,7 +161,7 @@ float MemoryMap::log_odds(std::int32_t ix, std::int32_t iy) const {
   if (!inside(ix, iy)) return 0.0f;
   const auto it = evidence_.find(tile_key(ix / kTile, iy / kTile));
   if (it == evidence_.end()) return 0.0f;
-  return it->second[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+  return it->second.log_odds[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
 }
 
 void MemoryMap::integrate_scan(const Observation& obs, double keep, double noise_margin, std::vector<MapCell>* fresh) {
@@ -171,13 +171,23 @@ void MemoryMap::integrate_scan(const Observation& obs, double keep, double noise
   // Cells whose occupancy flipped, as (ix, iy).
   thread_local std::vector<std::pair<std::int32_t, std::int32_t>> flipped;
   flipped.clear();
-  auto evidence = [&](std::int32_t ix, std::int32_t iy, float delta) {
-    std::vector<float>& tile = evidence_[tile_key(ix / kTile, iy / kTile)];
-    if (tile.empty()) tile.assign(kTile * kTile, 0.0f);
-    float& l = tile[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+  auto evidence = [&](std::int32_t ix, std::int32_t iy, float delta, const Vec2* point) {
+    EvidenceTile& tile = evidence_[tile_key(ix / kTile, iy / kTile)];
+    if (tile.log_odds.empty()) {
+      tile.log_odds.assign(kTile * kTile, 0.0f);
+      tile.point.assign(kTile * kTile, Vec2{});
+    }
+    const auto k = static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile);
+    float& l = tile.log_odds[k];
     const bool was = l >= kLogOddsOccupied;
     l = std::clamp(l + delta, -kLogOddsMax, kLogOddsMax);
-    if ((l >= kLogOddsOccupied) != was) flipped.emplace_back(ix, iy);
+    const bool now = l >= kLogOddsOccupied;
+    // The latest return stands for the cell: a point of the surface, not the cell's centre.
+    if (point != nullptr && (now || !was)) {
+      if (now && was && distance(tile.point[k], *point) > 1e-12) flipped.emplace_back(ix, iy);
+      tile.point[k] = *point;
+    }
+    if (now != was) flipped.emplace_back(ix, iy);
   };
   std::size_t returned = 0;  // obstacles[returned] is the next finite return's point
   for (std::size_t k = 0; k < obs.scan.ranges.size(); ++k) {
@@ -193,18 +203,21 @@ void MemoryMap::integrate_scan(const Observation& obs, double keep, double noise
     walk_grid_cells(bounds_.min, h, nx_, ny_, p, u, 0.0, end, [&](std::int64_t cx, std::int64_t cy, double) {
       const auto ix = static_cast<std::int32_t>(cx), iy = static_cast<std::int32_t>(cy);
       if (hit && std::pair{ix, iy} == hit_cell) return false;
-      evidence(ix, iy, kLogOddsMiss);
+      evidence(ix, iy, kLogOddsMiss, nullptr);
       add(ix, iy, kMapSeen, fresh);
       return true;
     });
-    if (hit && !moving) evidence(hit_cell.first, hit_cell.second, kLogOddsHit);
+    if (hit && !moving) {
+      const Vec2 point = p + u * r;
+      evidence(hit_cell.first, hit_cell.second, kLogOddsHit, &point);
+    }
   }
   if (flipped.empty()) return;
-  // The flags within reach of a flipped cell follow from the occupied cells within reach of them.
-  const double solid = obs.robot_radius - h * std::numbers::sqrt2 - noise_margin;
+  // The flags within reach of a flipped cell follow from the occupied cells' returns within reach.
+  const double solid = obs.robot_radius - h * 0.5 * std::numbers::sqrt2 - noise_margin;
   const double tight = obs.robot_radius + 0.5 * h;
   const double roomy = keep + 0.5 * h;
-  const auto reach = static_cast<std::int32_t>(std::ceil(roomy / h));
+  const auto reach = static_cast<std::int32_t>(std::ceil(roomy / h)) + 1;
   std::int32_t x0 = nx_, y0 = ny_, x1 = -1, y1 = -1;
   for (const auto& [ix, iy] : flipped) {
     x0 = std::min(x0, ix - reach);
@@ -224,10 +237,15 @@ void MemoryMap::integrate_scan(const Observation& obs, double keep, double noise
     for (std::int32_t x = x0; x <= x1; ++x) {
       if (!marked[static_cast<std::size_t>((y - y0) * w + (x - x0))] || !inside(x, y)) continue;
       double d2 = std::numeric_limits<double>::infinity();
+      const Vec2 c = center(x, y);
       for (std::int32_t oy = y - reach; oy <= y + reach; ++oy) {
         for (std::int32_t ox = x - reach; ox <= x + reach; ++ox) {
-          if (log_odds(ox, oy) < kLogOddsOccupied) continue;
-          d2 = std::min(d2, h * h * static_cast<double>((ox - x) * (ox - x) + (oy - y) * (oy - y)));
+          if (!inside(ox, oy)) continue;
+          const auto it = evidence_.find(tile_key(ox / kTile, oy / kTile));
+          if (it == evidence_.end()) continue;
+          const auto k = static_cast<std::size_t>((oy % kTile) * kTile + ox % kTile);
+          if (it->second.log_odds[k] < kLogOddsOccupied) continue;
+          d2 = std::min(d2, distance2(c, it->second.point[k]));
         }
       }
       const double d = std::sqrt(d2);

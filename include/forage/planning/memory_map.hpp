@@ -85,11 +85,11 @@ class MemoryMap {
   /// evidence, both clamped, so what noise, dropouts and moving things put there is unlearnt by
   /// later scans. A return from something moving (another robot, a moving obstacle) is no
   /// evidence of occupancy. The flags round each cell whose occupancy changed are then derived
-  /// from the occupied cells' centres, d the distance from a cell's centre to the nearest one:
-  /// roomy d < keep + h/2, tight d < r + h/2, and solid only when d <= r - h sqrt(2) - noise_margin
-  /// [m] (every point of the cell within r of every point of the occupied cell, less the noise):
-  /// a solid cell is then in collision wherever in the occupied cell the return truly was, which
-  /// keeps the unreachable test sound. Solid, tight and roomy may be cleared again; seen and
+  /// from the occupied cells' latest returns, d the distance from a cell's centre to the nearest:
+  /// roomy d < keep + h/2, tight d < r + h/2, and solid only when d <= r - h/sqrt(2) - noise_margin
+  /// [m] (every point of the cell within r of the return, less the noise): a solid cell is then
+  /// in collision with the surface point the return measured, which keeps the unreachable test
+  /// sound. Solid, tight and roomy may be cleared again; seen and
   /// closed stay. Cells whose flags changed are appended to fresh (if given).
   void integrate_scan(const Observation& obs, double keep, double noise_margin, std::vector<MapCell>* fresh);
   /// Lidar: the log-odds of cell (ix, iy) being occupied; 0 when it has no evidence.
@@ -97,7 +97,7 @@ class MemoryMap {
   /// Log-odds added by a return in a cell, by a ray through it, their bounds, and the least
   /// log-odds of an occupied cell: two returns more than rays through make a cell occupied.
   static constexpr float kLogOddsHit = 0.85f;
-  static constexpr float kLogOddsMiss = -0.4f;
+  static constexpr float kLogOddsMiss = -0.1f;
   static constexpr float kLogOddsMax = 3.5f;
   static constexpr float kLogOddsOccupied = 1.2f;
 
@@ -130,7 +130,11 @@ class MemoryMap {
   /// Sets the solid, tight and roomy flags of a cell to those of `flags` (keeping the rest);
   /// true, and the cell appended to fresh, when that changed it.
   bool assign_obstacle_flags(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::vector<MapCell>* fresh);
-  std::unordered_map<std::int64_t, std::vector<float>> evidence_;  // lidar's log-odds, by tile
+  struct EvidenceTile {
+    std::vector<float> log_odds;
+    std::vector<Vec2> point;  // the latest return in the cell
+  };
+  std::unordered_map<std::int64_t, EvidenceTile> evidence_;  // the lidar's, by tile
   // Obstacles (by kind and id) that were once wholly within range: nothing more to learn of them.
   std::unordered_set<std::uint64_t> complete_;
 };
