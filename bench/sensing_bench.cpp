@@ -41,6 +41,35 @@ void BM_Sensing(benchmark::State& state) {
 }
 BENCHMARK(BM_Sensing)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000);
 
+// A lidar scan (720 rays over 270 degrees, 15 m, as World::ray_cast casts them for each robot)
+// from random points in worlds of 10^2, 10^4 and 10^6 discs at the same density: each ray walks
+// the spatial index's cells up to its first hit, so the cost must stay flat in the disc count.
+void BM_LidarScan(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const double density = 0.005;  // as BM_Sensing
+  const double side = std::sqrt(static_cast<double>(n) / density);
+  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11), 7.5);
+  std::mt19937_64 rng(3);
+  std::vector<Vec2> origins(256);
+  for (Vec2& q : origins) {
+    q = {side * static_cast<double>(rng() >> 11) * 0x1.0p-53, side * static_cast<double>(rng() >> 11) * 0x1.0p-53};
+  }
+  constexpr int kRays = 720;
+  constexpr double kFov = 4.71238898038469;
+  std::size_t k = 0, returns = 0;
+  for (auto _ : state) {
+    const Vec2 o = origins[k++ & 255];
+    for (int i = 0; i < kRays; ++i) {
+      const RayHit hit = world.ray_cast(o, from_angle(-0.5 * kFov + kFov * i / (kRays - 1)), 15.0, 0.0);
+      returns += std::isfinite(hit.distance) ? 1 : 0;
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kRays);
+  state.counters["returns_per_scan"] = static_cast<double>(returns) / static_cast<double>(state.iterations());
+  state.counters["obstacles"] = static_cast<double>(n);
+}
+BENCHMARK(BM_LidarScan)->Arg(100)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMicrosecond);
+
 // Sensing on an occupancy grid of 0.05 m cells, 20% of them blocked in 1 m blocks, from 200 x
 // 200 to 4,000 x 4,000 cells (10 m to 200 m a side), with a 5 m sensor: the distance transform
 // and the per-column runs keep one query within the range, so the cost must stay flat. (The
