@@ -127,8 +127,8 @@ void SwbfoPlanner::remember_scan(const Observation& obs, std::vector<MapCell>& f
   // Every tick would mark the same cells again: once the robot has moved half a cell or turned
   // a tenth of a radian, and at least once a second while it stands (moving things go by).
   const Vec2 p = obs.pose.position;
-  if (mapped_once_ && distance(p, mapped_at_) < 0.5 * map_.resolution() &&
-      std::abs(wrap_angle(obs.pose.yaw - mapped_yaw_)) < 0.1 && obs.t - mapped_time_ < 1.0) {
+  if (mapped_once_ && distance(p, mapped_at_) < 0.25 * context_.scale.body() &&
+      std::abs(wrap_angle(obs.pose.yaw - mapped_yaw_)) < 0.3 && obs.t - mapped_time_ < 1.0) {
     return;
   }
   // Four standard deviations of the range noise, and the 2% of a cell a grid's ray stops short.
@@ -299,7 +299,7 @@ std::optional<Vec2> SwbfoPlanner::choose_down_field(const Observation& obs, Rng&
     const double e_field = to_goal(c.point) - here;
     // Admissible: a real step down the field (a tenth of a step at least).
     if (!(e_field < -0.1 * params_.step)) continue;
-    const double score = e_field + kFieldRepulsion * c.e_j;
+    const double score = e_field + (obs.lidar() ? 0.0 : kFieldRepulsion) * c.e_j;
     if (!best || score < best_score) {
       best = c.point;
       best_score = score;
