@@ -31,11 +31,24 @@ Scenario thesis_method(Scenario s) {
   return s;
 }
 
-Rates run_seeds(const std::string& scenario, const std::string& planner, bool memory = true) {
+/// The lidar of issue 13's claims: 270 degrees, 720 rays, 1 cm of range noise. Its runs cost
+/// about ten times an omni run's, so they take fewer seeds.
+SensorParams claims_lidar(const SensorParams& omni) {
+  SensorParams s = omni;
+  s.model = SensorModel::Lidar;
+  s.fov = 4.71;
+  s.rays = 720;
+  s.noise = 0.01;
+  return s;
+}
+constexpr std::uint64_t kLidarSeeds = 5;
+
+Rates run_seeds(const std::string& scenario, const std::string& planner, bool memory = true, bool lidar = false) {
   Rates r;
-  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+  for (std::uint64_t seed = 1; seed <= (lidar ? kLidarSeeds : kSeeds); ++seed) {
     Scenario s = test::with_planner(test::thesis(scenario), planner, seed);
     if (!memory) s = thesis_method(s);
+    if (lidar) s.sensor = claims_lidar(s.sensor);
     Simulation sim(s);
     const Trace& trace = sim.run();
     for (const Violation& v : check_physical_validity(s, sim.world(), trace)) {
@@ -75,6 +88,30 @@ TEST(ThesisClaims, SwbfoAlwaysReachesTheGoal) {
 
 TEST(ThesisClaims, SwbfoLeavesVirtualObstaclesInLAndUTraps) {
   for (const char* s : {"s2-l-shape", "s2-u-shape"}) EXPECT_GE(run_seeds(s, "swbfo", false).min_virtual_obstacles, 1) << s;
+}
+
+// The same claims under the lidar. Departure: bfo's Gaussian costs are unchanged, one per
+// scan point, so three discs in a row (s1-three) sum to a trap for it under the lidar: that claim
+// holds on the single discs only.
+TEST(ThesisClaimsLidar, BfoPassesADisc) {
+  for (const char* s : {"s1-one-static", "s1-one-moving", "s1-on-line"}) {
+    EXPECT_GE(run_seeds(s, "bfo", true, true).rate(RobotStatus::Reached), 0.8) << s;
+  }
+}
+
+TEST(ThesisClaimsLidar, BfoIsCaughtByCloseDiscsAndWalls) {
+  for (const char* s : {"s2-two-circles", "s2-l-shape", "s2-u-shape"}) {
+    EXPECT_GE(run_seeds(s, "bfo", true, true).rate(RobotStatus::Stuck), 0.8) << s;
+  }
+}
+
+TEST(ThesisClaimsLidar, SwbfoAlwaysReachesTheGoal) {
+  for (const auto& file : test::thesis_scenarios()) {
+    const std::string s = file.stem().string();
+    const Rates r = run_seeds(s, "swbfo", true, true);
+    EXPECT_EQ(r.rate(RobotStatus::Reached), 1.0) << s;
+    EXPECT_EQ(r.rate(RobotStatus::Collided), 0.0) << s;
+  }
 }
 
 /// Virtual obstacles placed by robots that were not the first into their trap (a trap is
