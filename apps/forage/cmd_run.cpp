@@ -54,7 +54,7 @@ int run(const RunOptions& opt, bool seed_given) {
     try {
       scenario.sensor = io::parse_sensor_spec(opt.sensor, scenario.sensor);
     } catch (const InputError& e) {
-      throw UsageError(e.what());
+      throw UsageError(e.field() + ": " + e.what());
     }
   }
   try {

@@ -152,7 +152,9 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
       try {
         validate(t);
       } catch (const InputError& e) {
-        throw ScenarioError(file.string(), e.field() == "planner.name" ? "--planners" : e.field(), 0, 0, e.what());
+        std::string where = e.field() == "planner.name" ? "--planners" : e.field();
+        if (!options.sensor.empty() && where.starts_with("sensor.")) where = "--sensor " + where.substr(7);
+        throw ScenarioError(file.string(), where, 0, 0, e.what());
       }
     }
     out.push_back({file, std::move(s), {}});

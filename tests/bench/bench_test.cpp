@@ -101,17 +101,29 @@ TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   BenchRow r = row("odd, \"name\"", "apf", 3, "r1", "stuck", 12.5);
   r.optimal_length.reset();
   const std::string line = format_row(r);
-  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,\n");
+  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,,omni\n");
   const RunsFile f = parse_runs_csv(std::string(kRunsHeader) + "\n" + line, "runs.csv");
   ASSERT_EQ(f.rows.size(), 1u);
   EXPECT_FALSE(f.torn);
   EXPECT_EQ(format_row(f.rows[0]), line);
   EXPECT_FALSE(f.rows[0].optimal_length);
-  EXPECT_EQ(row_result(f.rows[0]), "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,");
-  // A MovingAI task's own optimal length is the last column, and part of the result.
+  EXPECT_EQ(row_result(f.rows[0]), "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,,omni");
+  // A MovingAI task's own optimal length, then the sensor, end the row; both are part of the result.
   r.scen_optimal_length = 31.3137085;
-  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 19), "0.250000,31.313709\n");
+  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 24), "0.250000,31.313709,omni\n");
   EXPECT_NE(row_result(r), row_result(f.rows[0]));
+  BenchRow lidar = f.rows[0];
+  lidar.sensor = "lidar[fov=4.71,rays=720]";
+  EXPECT_NE(row_result(lidar), row_result(f.rows[0]));
+  EXPECT_EQ(run_label(lidar), "apf @lidar[fov=4.71,rays=720]");
+  EXPECT_EQ(parse_runs_csv(std::string(kRunsHeader) + "\n" + format_row(lidar), "runs.csv").rows[0].sensor,
+            "lidar[fov=4.71,rays=720]");
+  // A runs.csv written before the sensor column reads as omni.
+  const std::string v2_line = line.substr(0, line.size() - 6) + "\n";
+  const RunsFile v2 = parse_runs_csv(std::string(kRunsHeaderV2) + "\n" + v2_line, "runs.csv");
+  ASSERT_EQ(v2.rows.size(), 1u);
+  EXPECT_TRUE(v2.old_header);
+  EXPECT_EQ(v2.rows[0].sensor, "omni");
   // A runs.csv written before time_ratio, score and that column still reads, those blank.
   const std::string old = "s,apf,1,r1,stuck,1.000000,1.000000,,,0,0,0.000000,1,0.100000\n";
   const RunsFile v1 = parse_runs_csv(std::string(kRunsHeaderV1) + "\n" + old, "runs.csv");
@@ -133,7 +145,7 @@ TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
   EXPECT_TRUE(parse_runs_csv(header.substr(0, 10), "runs.csv").torn);
   EXPECT_THROW(parse_runs_csv("a,b\n", "runs.csv"), ScenarioError);
   try {
-    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,\n", "out/runs.csv");
+    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,,omni\n", "out/runs.csv");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "out/runs.csv:3: seed: not a non-negative integer: 'x'");

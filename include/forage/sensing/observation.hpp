@@ -92,8 +92,9 @@ struct Observation {
   double robot_radius = 0.5;      ///< own body radius [m]
   double sensor_range = 15.0;     ///< [m]
   /// Omni: every obstacle within the sensor range, its true shape. Lidar: one point obstacle (a
-  /// circle of radius 0) per return, at its hit point, of the kind of what the ray met and with
-  /// its velocity, as a tracker on the scan would tell; never a true shape.
+  /// circle of radius 0) per finite return, in ray order, at its hit point, of the kind of what
+  /// the ray met and with its velocity, as a tracker on the scan would tell; its id is the ray's
+  /// index (another robot's index for a robot); never a true shape.
   std::span<const SensedObstacle> obstacles;
   /// Lidar only (empty with omni): the scan, and the world-frame point of each finite return in
   /// ray order.
