@@ -101,23 +101,10 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
   // Only the part within the box of flagged cells can meet one: clip [a, b] to it (Liang and
   // Barsky), so that a far goal costs the known ground, not the way to it (issue 11.3).
   if (empty()) return true;
-  const double lo[2] = {bounds_.min.x + (min_x_ - 1) * resolution_, bounds_.min.y + (min_y_ - 1) * resolution_};
-  const double hi[2] = {bounds_.min.x + (max_x_ + 2) * resolution_, bounds_.min.y + (max_y_ + 2) * resolution_};
-  const double from[2] = {a.x, a.y};
-  const double delta[2] = {b.x - a.x, b.y - a.y};
+  const Vec2 lo{bounds_.min.x + (min_x_ - 1) * resolution_, bounds_.min.y + (min_y_ - 1) * resolution_};
+  const Vec2 hi{bounds_.min.x + (max_x_ + 2) * resolution_, bounds_.min.y + (max_y_ + 2) * resolution_};
   double t0 = 0.0, t1 = 1.0;
-  for (int axis = 0; axis < 2; ++axis) {
-    if (delta[axis] == 0.0) {
-      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return true;
-      continue;
-    }
-    double ta = (lo[axis] - from[axis]) / delta[axis];
-    double tb = (hi[axis] - from[axis]) / delta[axis];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return true;
-  }
+  if (!clip_to_box(a, b - a, lo, hi, t0, t1)) return true;
   const double length = distance(a, b);
   const double samples = std::max(1.0, std::ceil(length / (0.5 * resolution_)));
   if (samples > 1e9) return true;  // beyond any arena: validate() bounds coordinates

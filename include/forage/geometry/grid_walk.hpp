@@ -4,13 +4,37 @@
 // cells it crosses. Shared by the world's spatial index (ray casts) and a robot's occupancy
 // memory (marking the cells along each lidar ray).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "forage/geometry/vec2.hpp"
 
 namespace forage {
+
+/// Cuts [t0, t1] down to the part of the line o + t d inside the box [lo, hi] (Liang & Barsky
+/// 1984); false when none of it is.
+inline bool clip_to_box(Vec2 o, Vec2 d, Vec2 lo, Vec2 hi, double& t0, double& t1) {
+  const double from[2] = {o.x, o.y};
+  const double delta[2] = {d.x, d.y};
+  const double low[2] = {lo.x, lo.y};
+  const double high[2] = {hi.x, hi.y};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (delta[axis] == 0.0) {
+      if (from[axis] < low[axis] || from[axis] > high[axis]) return false;
+      continue;
+    }
+    double ta = (low[axis] - from[axis]) / delta[axis];
+    double tb = (high[axis] - from[axis]) / delta[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return t0 <= t1;
+}
 
 /// Visits the cells (cx, cy) of the grid with cells of side `cell` from `origin`, nx x ny of
 /// them, that the ray o + s u (u a unit vector) crosses for s in [s0, s1], in order, starting

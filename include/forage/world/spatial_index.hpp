@@ -60,24 +60,11 @@ template <class Visit>
 void GridIndex::walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const {
   for (const std::uint32_t i : overflow_) length = std::min(length, visit(i));
   if (nx_ == 0) return;
-  // Clip [0, length] to the grid's box (Liang & Barsky); a ray that misses it meets no item.
-  const double lo[2] = {origin_.x, origin_.y};
-  const double hi[2] = {origin_.x + static_cast<double>(nx_) * cell_size_, origin_.y + static_cast<double>(ny_) * cell_size_};
-  const double from[2] = {o.x, o.y};
-  const double dir[2] = {u.x, u.y};
+  // Only the part within the grid's box can meet an item.
   double t0 = 0.0;
   double t1 = length;
-  for (int axis = 0; axis < 2; ++axis) {
-    if (dir[axis] == 0.0) {
-      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return;
-      continue;
-    }
-    double ta = (lo[axis] - from[axis]) / dir[axis];
-    double tb = (hi[axis] - from[axis]) / dir[axis];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
+  const Vec2 far{origin_.x + static_cast<double>(nx_) * cell_size_, origin_.y + static_cast<double>(ny_) * cell_size_};
+  if (!clip_to_box(o, u, origin_, far, t0, t1)) return;
   // Items are binned by their boxes, so an item the ray meets at s lies in the cell the ray
   // crosses at s: once a cell begins beyond the nearest hit, no later one can hold a nearer.
   walk_grid_cells(origin_, cell_size_, nx_, ny_, o, u, t0, t1, [&](std::int64_t cx, std::int64_t cy, double exit) {
