@@ -76,6 +76,7 @@ Scenario load_scenario(const std::string& path, const ScenarioOverrides& opt, st
   }
   overrides.seed = opt.seed;
   if (!opt.share.empty()) overrides.share = opt.share == "on";
+  overrides.sensor = opt.sensor;
   return io::with_overrides(io::parse_scenario(text, path), overrides, path);
 }
 
@@ -87,6 +88,7 @@ void add_override_options(CLI::App* cmd, ScenarioOverrides& opt) {
   cmd->add_option("--param", opt.params, "KEY=VALUE: a planner parameter, over the file's (repeatable)");
   cmd->add_option("--share", opt.share, "Share virtual obstacles: on|off, overriding the file")
       ->check(CLI::IsMember({"on", "off"}));
+  add_sensor_option(cmd, opt.sensor);
   add_plugin_option(cmd, opt.plugins);
 }
 

@@ -185,20 +185,22 @@ def _structured(cols) -> np.ndarray:
 
 
 def run(scenario: Union[Scenario, PathLike], planner: Optional[str] = None, seed: Optional[int] = None,
-        params: Optional[Mapping[str, float]] = None, share: Optional[bool] = None) -> Result:
+        params: Optional[Mapping[str, float]] = None, share: Optional[bool] = None,
+        sensor: Optional[str] = None) -> Result:
     """Runs a scenario (a Scenario or a file) with, optionally, another planner, seed, planner
-    parameters over the scenario's, or sharing on/off; as `forage run` does. The GIL is
+    parameters over the scenario's, sharing on/off, or another sensor (a spec as `--sensor`
+    takes it: "omni", "lidar[fov=4.71,rays=720,noise=0.01]"); as `forage run` does. The GIL is
     released while it runs. Raises ScenarioError for bad input."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     source = getattr(scenario, "source", None) or f"<scenario {scenario.name}>"
     overrides = [(k, float(v)) for k, v in (params or {}).items()]
-    return Result(_forage._run(scenario, planner or "", seed, overrides, share, source))
+    return Result(_forage._run(scenario, planner or "", seed, overrides, share, sensor or "", source))
 
 
 # --- the bench ----------------------------------------------------------------------------
 
-_RUNS_TEXT_COLUMNS = {"scenario": str, "planner": str, "robot": str, "status": str}
+_RUNS_TEXT_COLUMNS = {"scenario": str, "planner": str, "robot": str, "status": str, "sensor": str}
 
 
 def read_runs(path: PathLike):
@@ -209,10 +211,11 @@ def read_runs(path: PathLike):
 
 def bench(scenarios: Union[PathLike, Sequence[PathLike]], planners: Optional[Sequence[str]] = None,
           seeds: Union[str, Iterable[int]] = "1-10", threads: int = 0, out: Optional[PathLike] = None,
-          shard: str = "0/1"):
+          shard: str = "0/1", sensor: Optional[str] = None):
     """Runs every scenario x planner x seed in parallel, as `forage bench` does, and returns
     runs.csv as a DataFrame. scenarios: files or directories of *.yaml. planners: names or
     variants ``"swbfo[memory=0]"``; default every planner. seeds: "1-100", "1,3,7" or ints.
+    sensor: every scenario's sensor replaced by this spec, as `--sensor`; default the files'.
     out: the bench directory (runs.csv, report.md, success.svg/png; an existing one is
     resumed); default a temporary one. The GIL is released while it runs. The frame's attrs
     hold the bench's counts (combinations, recorded, ran, rows, seconds)."""
@@ -223,7 +226,7 @@ def bench(scenarios: Union[PathLike, Sequence[PathLike]], planners: Optional[Seq
     seed_arg = seeds if isinstance(seeds, str) else [int(s) for s in seeds]
     command = f"forage.bench({paths!r}, planners={names!r}, seeds={seeds!r})"
     def go(directory):
-        done = _forage._bench(paths, names, seed_arg, threads, directory, shard, command)
+        done = _forage._bench(paths, names, seed_arg, threads, directory, shard, sensor or "", command)
         frame = read_runs(os.path.join(directory, "runs.csv"))
         # combinations, recorded, ran, rows, seconds; started and finished on the monotonic clock.
         frame.attrs.update(done)

@@ -50,13 +50,15 @@ struct RunResult {
 
 RunResult run(const Scenario& scenario, const std::string& planner, std::optional<std::uint64_t> seed,
               const std::vector<std::pair<std::string, double>>& params, std::optional<bool> share,
-              const std::string& file) {
+              const std::string& sensor, const std::string& file) {
   const io::RunOverrides overrides{.planner = planner,
                                    .params = params,
                                    .seed = seed,
                                    .share = share,
+                                   .sensor = sensor,
                                    .planner_label = "planner",
-                                   .param_label = "params."};
+                                   .param_label = "params.",
+                                   .sensor_label = "sensor"};
   RunResult r;
   const py::gil_scoped_release release;
   r.scenario = io::with_overrides(scenario, overrides, file);
@@ -122,8 +124,9 @@ py::list violations(const RunResult& r) {
 
 py::dict bench(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
                const std::variant<std::string, std::vector<std::uint64_t>>& seeds, int threads, const std::string& out,
-               const std::string& shard, const std::string& command) {
+               const std::string& shard, const std::string& sensor, const std::string& command) {
   io::BenchOptions options;
+  options.sensor = sensor;
   options.scenarios = io::expand_scenario_paths(scenarios);
   options.planners = planners;
   options.seeds = std::holds_alternative<std::string>(seeds) ? io::parse_seeds(std::get<std::string>(seeds))
@@ -177,9 +180,9 @@ void bind_run(py::module_& m) {
       .def("violations", violations);
 
   m.def("_run", run, py::arg("scenario"), py::arg("planner"), py::arg("seed"), py::arg("params"), py::arg("share"),
-        py::arg("file"));
+        py::arg("sensor"), py::arg("file"));
   m.def("_bench", bench, py::arg("scenarios"), py::arg("planners"), py::arg("seeds"), py::arg("threads"),
-        py::arg("out"), py::arg("shard"), py::arg("command"));
+        py::arg("out"), py::arg("shard"), py::arg("sensor"), py::arg("command"));
 }
 
 }  // namespace forage::python

@@ -52,13 +52,27 @@ struct BenchRow {
   /// planner_params_hash() of the run's planner: which parameters the label stood for ("" in
   /// rows read from a runs.csv written before the column).
   std::string params_hash;
+  /// The sensor the run used: "omni", or its spec as sensor_spec() writes it
+  /// ("lidar[fov=4.71,rays=720,noise=0.01]"); "omni" in rows read from a runs.csv written
+  /// before the column.
+  std::string sensor = "omni";
 };
+
+/// What a row's run is told apart by besides its scenario and seed: its planner, and its sensor
+/// unless omni ("swbfo @lidar[fov=4.71]"). The report's planner column, and part of the key of
+/// resume and merge, so omni and lidar runs of one scenario sit side by side in one report.
+std::string run_label(const BenchRow& row);
 
 inline constexpr std::string_view kRunsHeader =
     "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
-    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length,params_hash";
-/// The header of a runs.csv written before params_hash: still read (the column blank), and
+    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length,params_hash,sensor";
+/// The header of a runs.csv written before the sensor column: still read (sensor omni), and
 /// rewritten with the new header before a bench appends to it, as are the older ones.
+inline constexpr std::string_view kRunsHeaderV3 =
+    "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
+    "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length,params_hash";
+/// The header of a runs.csv written before params_hash: still read (the column blank, sensor
+/// omni).
 inline constexpr std::string_view kRunsHeaderV2 =
     "scenario,planner,seed,robot,status,time,path_length,optimal_length,length_ratio,time_ratio,score,local_minima,"
     "virtual_obstacles,min_clearance,steps,cpu_seconds,scen_optimal_length";
@@ -82,7 +96,7 @@ struct RunsFile {
   std::vector<std::size_t> ends;  ///< byte offset just past each row's line
   std::size_t header_end = 0;     ///< byte offset just past the header line; 0 = empty file
   bool torn = false;              ///< the text ends with an unterminated line, left out of rows
-  bool old_header = false;        ///< written with kRunsHeaderV1 or kRunsHeaderV2
+  bool old_header = false;        ///< written with kRunsHeaderV1, V2 or V3
 };
 
 /// Parses runs.csv text. Throws ScenarioError (file, line) for a wrong header or a bad row
@@ -246,6 +260,9 @@ struct BenchOptions {
   int threads = 0;   ///< worker threads, >= 1; 0 = one per core
   Shard shard;
   std::filesystem::path out;
+  /// Every scenario's sensor replaced by this spec (parse_sensor_spec: "lidar[fov=4.71,...]");
+  /// empty: each file's own.
+  std::string sensor;
   bool quiet = false;  ///< no progress on stderr
   Provenance provenance;
 };

@@ -21,8 +21,9 @@ void write_trajectory_csv(std::ostream& out, const Trace& trace);
 
 /// The summary, then where the run came from: forage's version, the command line, every
 /// parameter of the planner resolved for the scenario's robot and their planner_params_hash(),
-/// and the sensor model (`disc`: every obstacle, robot and bound within sensor.range, no
-/// occlusion).
+/// and the sensor as run: its model (`omni`: every obstacle, robot and bound within
+/// sensor.range, no occlusion; `lidar`: the scan), range, the lidar's keys, and its spec as a
+/// bench's runs.csv records it (sensor_spec()).
 void write_summary_json(std::ostream& out, const RunSummary& summary, const Scenario& scenario,
                         const Provenance& provenance = {});
 

@@ -18,9 +18,10 @@ namespace forage::io {
 
 namespace {
 
-constexpr std::size_t kColumns = 18;
-constexpr std::size_t kColumnsV2 = 17;  // without params_hash
-constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score, scen_optimal_length and params_hash
+constexpr std::size_t kColumns = 19;
+constexpr std::size_t kColumnsV3 = 18;  // without sensor
+constexpr std::size_t kColumnsV2 = 17;  // without params_hash and sensor
+constexpr std::size_t kColumnsV1 = 14;  // without time_ratio, score, scen_optimal_length, params_hash and sensor
 
 void put_text(std::string& out, const std::string& s) { append_csv_field(out, s); }
 
@@ -74,6 +75,8 @@ std::string format_row(const BenchRow& r) {
   put_optional(out, r.scen_optimal_length);
   out += ',';
   put_text(out, r.params_hash);
+  out += ',';
+  put_text(out, r.sensor);
   out += '\n';
   return out;
 }
@@ -81,8 +84,12 @@ std::string format_row(const BenchRow& r) {
 std::string row_result(const BenchRow& r) {
   std::string out = result_part(r);
   put_optional(out, r.scen_optimal_length);
+  out += ',';
+  put_text(out, r.sensor);
   return out;
 }
+
+std::string run_label(const BenchRow& row) { return row.sensor == "omni" ? row.planner : row.planner + " @" + row.sensor; }
 
 RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   RunsFile out;
@@ -98,12 +105,13 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
   for (std::size_t k = 0; k < f.size(); ++k) joined += (k ? "," : "") + f[k];
   const bool v1 = joined == kRunsHeaderV1;
   const bool v2 = joined == kRunsHeaderV2;
-  const std::size_t columns = v1 ? kColumnsV1 : v2 ? kColumnsV2 : kColumns;
-  if (joined != kRunsHeader && !v1 && !v2) {
+  const bool v3 = joined == kRunsHeaderV3;
+  const std::size_t columns = v1 ? kColumnsV1 : v2 ? kColumnsV2 : v3 ? kColumnsV3 : kColumns;
+  if (joined != kRunsHeader && !v1 && !v2 && !v3) {
     throw ScenarioError(file, "", 1, 0, "not a forage runs.csv: the header should be " + std::string(kRunsHeader));
   }
   out.header_end = reader.end();
-  out.old_header = v1 || v2;
+  out.old_header = v1 || v2 || v3;
   std::unordered_map<std::string, int> first_line;
   while (reader.next(f)) {
     const int line = static_cast<int>(reader.line());
@@ -149,8 +157,12 @@ RunsFile parse_runs_csv(std::string_view text, const std::string& file) {
     real(13 + o, "cpu_seconds", r.cpu_seconds);
     if (!v1) optional_real(16, "scen_optimal_length", r.scen_optimal_length);
     if (!v1 && !v2) r.params_hash = f[17];
+    if (!v1 && !v2 && !v3) {
+      if (f[18].empty()) bad("sensor: empty");
+      r.sensor = f[18];
+    }
     // A run's robot once: a repeated row would count twice in every rate and interval.
-    std::string key = r.scenario + '\0' + r.planner + '\0' + f[2] + '\0' + r.robot;
+    std::string key = r.scenario + '\0' + run_label(r) + '\0' + f[2] + '\0' + r.robot;
     if (const auto [it, fresh] = first_line.try_emplace(std::move(key), line); !fresh) {
       bad("duplicate row: scenario " + r.scenario.substr(0, 60) + ", planner " + r.planner.substr(0, 20) + ", seed " +
           f[2] + ", robot " + r.robot.substr(0, 60) + " is also at line " + std::to_string(it->second));
@@ -169,6 +181,7 @@ void sort_rows(std::vector<BenchRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(), [](const BenchRow& a, const BenchRow& b) {
     if (a.scenario != b.scenario) return a.scenario < b.scenario;
     if (a.planner != b.planner) return a.planner < b.planner;
+    if (a.sensor != b.sensor) return a.sensor < b.sensor;
     return a.seed < b.seed;
   });
 }

@@ -71,7 +71,17 @@ void write_summary_json(std::ostream& out, const RunSummary& summary, const Scen
   auto& params = j["planner_params"] = nlohmann::ordered_json::object();
   for (const ParamInfo& p : planner_params(scenario.planner, scale_of(scenario))) params[p.key] = p.value;
   j["planner_params_hash"] = planner_params_hash(scenario.planner, scale_of(scenario));
-  j["sensor"] = {{"model", "disc"}, {"range", scenario.sensor.range}};
+  // The sensor as run, a --sensor override included; spec is what a bench's runs.csv records.
+  const SensorParams& sensor = scenario.sensor;
+  auto& sj = j["sensor"] = {{"model", std::string(to_string(sensor.model))}, {"range", sensor.range}};
+  if (sensor.model == SensorModel::Lidar) {
+    sj["fov"] = sensor.fov;
+    sj["rays"] = sensor.rays;
+    sj["range_min"] = sensor.range_min;
+    sj["noise"] = sensor.noise;
+    sj["dropout"] = sensor.dropout;
+  }
+  sj["spec"] = sensor_spec(sensor);
   auto& robots = j["robots"] = nlohmann::ordered_json::array();
   for (const RobotSummary& r : summary.robots) {
     robots.push_back({{"name", r.name},
