@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "forage/planning/memory_map.hpp"
 #include "forage_msgs.h"
 
 namespace forage::dds {
@@ -231,7 +232,11 @@ bool SampleGuard::map_cell(const MapCell& c) {
   // The finest map grid any planner takes is far coarser than 1e-3 m.
   const Vec2 size = scenario_.bounds.max - scenario_.bounds.min;
   const double cells = std::max(size.x, size.y) / 1e-3 + 2.0;
-  if (c.flags == 0 || std::abs(static_cast<double>(c.ix)) > cells || std::abs(static_cast<double>(c.iy)) > cells) {
+  // Flags 0 is a cell the lidar's memory cleared again (MemoryMap::integrate_scan): an update
+  // like any other. Only bits no MapFlag has are out of bounds.
+  constexpr std::uint8_t kAllFlags = kMapRoomy | kMapTight | kMapSolid | kMapClosed | kMapSeen;
+  if ((c.flags & ~kAllFlags) != 0 || std::abs(static_cast<double>(c.ix)) > cells ||
+      std::abs(static_cast<double>(c.iy)) > cells) {
     drop("out_of_bounds");
     return false;
   }

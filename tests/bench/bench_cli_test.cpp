@@ -96,7 +96,7 @@ TEST_F(BenchCli, ReportRatesAgreeWithRunsCsv) {
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
     if (!line.empty() && line.back() == ',') f.emplace_back();  // getline drops a last empty field
-    ASSERT_EQ(f.size(), 18u) << line;
+    ASSERT_EQ(f.size(), 19u) << line;  // kRunsHeader's columns
     auto& c = counts[f[0] + " | " + f[1]];
     ++c[f[4]];
     ++c["all"];
