@@ -113,21 +113,26 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
   }
 }
 
-LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world, const RobotBodies& bodies,
-               double t, std::vector<SensedObstacle>& out) {
-  const SensorParams& s = scenario.sensor;
-  const Vec2 p = a.state.pose.position;
-  const Aabb& b = world.bounds();
+LaserScan lidar_geometry(const SensorParams& s) {
   constexpr double kTwoPi = 6.283185307179586;
   // All round, the last ray stops an increment short of the first; otherwise both edges of the
   // field of view are rays (LaserScan's angle_max = angle_min + (n - 1) angle_increment).
   const bool all_round = s.fov >= kTwoPi - 1e-9;
   const double increment = s.rays < 2 ? 0.0 : s.fov / (all_round ? s.rays : s.rays - 1);
-  const LaserScan laser{.angle_min = s.rays < 2 ? 0.0 : -0.5 * s.fov,
-                        .angle_increment = increment,
-                        .range_min = s.range_min,
-                        .range_max = s.range,
-                        .noise = s.noise};
+  return {.angle_min = s.rays < 2 ? 0.0 : -0.5 * s.fov,
+          .angle_increment = increment,
+          .range_min = s.range_min,
+          .range_max = s.range,
+          .noise = s.noise};
+}
+
+LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world, const RobotBodies& bodies,
+               double t, std::vector<SensedObstacle>& out) {
+  const SensorParams& s = scenario.sensor;
+  const Vec2 p = a.state.pose.position;
+  const Aabb& b = world.bounds();
+  const LaserScan laser = lidar_geometry(s);
+  a.scan_pose = a.state.pose;
   const auto rays = static_cast<std::size_t>(s.rays);
   a.ranges.assign(rays, 0.0);
   a.hit_points.clear();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forage/planning/memory_map.hpp"
+
 
 namespace forage {
 
@@ -89,8 +91,15 @@ bool Simulation::step() {
   });
 
   // Outcomes, samples and virtual obstacles, in robot order.
+  const bool keep_scans = options_.scan_every != 0 && scenario_.sensor.model == SensorModel::Lidar;
   for (std::uint32_t i : running) {
-    record_tick(agents_[i], i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
+    RobotAgent& a = agents_[i];
+    record_tick(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
+    // The scan this tick was planned from, cast at t_prev: on the period from t = 0, and the
+    // robot's last.
+    if (keep_scans && ((tick_ - 1) % options_.scan_every == 0 || a.status != RobotStatus::Running)) {
+      trace_.robots[i].scans.push_back({t_prev, a.scan_pose, std::vector<float>(a.ranges.begin(), a.ranges.end())});
+    }
   }
   // Virtual obstacles join the board in robot order; the communication model then delivers
   // what it can at t.
@@ -112,6 +121,18 @@ bool Simulation::step() {
   board_->exchange(t_, positions, in_world);
   rebuild_robot_index();
   return !done();
+}
+
+std::vector<RobotMemory> Simulation::memories() const {
+  std::vector<RobotMemory> out;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const MemoryMap* map = agents_[i].planner ? agents_[i].planner->memory() : nullptr;
+    if (map == nullptr) continue;
+    RobotMemory m{.robot = scenario_.robots[i].name, .origin = scenario_.bounds.min, .resolution = map->resolution()};
+    for (const MapCell& c : map->cells()) m.cells.push_back({c.ix, c.iy, c.flags, map->log_odds(c.ix, c.iy)});
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 const Trace& Simulation::run() {

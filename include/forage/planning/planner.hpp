@@ -15,6 +15,8 @@
 
 namespace forage {
 
+class MemoryMap;  // planning/memory_map.hpp
+
 enum class PlanStatus : std::uint8_t {
   Moving,       ///< keep going towards target
   Stuck,        ///< the planner knows it is trapped and gives up
@@ -48,6 +50,9 @@ class LocalPlanner {
   virtual ~LocalPlanner() = default;
   virtual std::string_view name() const = 0;
   virtual PlanStep step(const Observation& obs) = 0;
+  /// The planner's map of what it has sensed, for a run to record what the robot believed
+  /// (forage plot --memory); none for a planner without one.
+  virtual const MemoryMap* memory() const { return nullptr; }
 };
 
 }  // namespace forage

@@ -83,6 +83,8 @@ class SwbfoPlanner final : public LocalPlanner {
   SwbfoPlanner(const SwbfoParams& params, const PlannerContext& context);
   std::string_view name() const override { return "swbfo"; }
   PlanStep step(const Observation& obs) override;
+  /// The memory map, with memory 1.
+  const MemoryMap* memory() const override { return params_.memory != 0.0 ? &map_ : nullptr; }
 
  private:
   PlanStep forage(const Observation& obs);

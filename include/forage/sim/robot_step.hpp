@@ -41,6 +41,7 @@ struct RobotAgent {
   std::vector<double> ranges;
   std::vector<Vec2> hit_points;
   std::vector<Shape> hit_discs;
+  Pose scan_pose;  ///< where the last scan was cast from
   // Phase-2 results.
   bool moved = false;
   bool collided = false;
@@ -75,6 +76,10 @@ struct RobotBodies {
 /// What robot i at p senses at t: the world's obstacles, the edges, the other robots' bodies.
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,
            Vec2 p, double range, double t, std::vector<SensedObstacle>& out);
+
+/// The geometry of a lidar's scan (scenario.sensor, a lidar), ranges empty: its first ray and
+/// the increment, centred on the heading, and its range limits.
+LaserScan lidar_geometry(const SensorParams& sensor);
 
 /// The lidar's scan by robot a (index i) at t (scenario.sensor, a lidar): rays against the
 /// world's obstacles, the arena's edges and the other robots' bodies, with noise and dropouts

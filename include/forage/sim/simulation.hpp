@@ -27,6 +27,9 @@ struct SimOptions {
   /// kept); 0 keeps only those two. Memory is then bounded for any swarm size; path_length,
   /// min_clearance and steps are counted over every tick whatever this is.
   std::size_t record_every = 1;
+  /// Under the lidar, keep the robots' scan every this many ticks, and each robot's last
+  /// (RobotTrace::scans); 0, the default, keeps none. A 720-ray scan is 2.9 KB in memory.
+  std::size_t scan_every = 0;
 };
 
 class Simulation {
@@ -49,6 +52,9 @@ class Simulation {
   const Trace& trace() const { return trace_; }
   const World& world() const { return world_; }
   const Scenario& scenario() const { return scenario_; }
+  /// What each robot whose planner has a memory map believes now, in robot order (none for
+  /// planners without one): at the end of a run, what it believed then.
+  std::vector<RobotMemory> memories() const;
 
  private:
   void rebuild_robot_index();

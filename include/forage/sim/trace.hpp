@@ -24,6 +24,34 @@ struct Sample {
   std::string_view mode;    ///< planner mode during the tick that led here (static string)
 };
 
+/// A lidar scan as a run keeps it: when and from which pose it was cast, and its ranges as
+/// LaserScan has them (+inf: no return, -inf: nearer than range_min); ray k points at the pose's
+/// yaw plus angle_min + k angle_increment of the scenario's sensor (lidar_geometry()).
+struct ScanRecord {
+  double t = 0.0;             ///< [s]
+  Pose pose;
+  std::vector<float> ranges;  ///< [m]
+};
+
+/// One cell of a robot's memory map as the run ended: its index in the map's grid (cell (0, 0)
+/// has its lower-left corner at the arena's), its MapFlag bits, and the lidar's log-odds that
+/// it is occupied (0 with omni).
+struct MemoryCell {
+  std::int32_t ix = 0;
+  std::int32_t iy = 0;
+  std::uint8_t flags = 0;
+  float log_odds = 0.0f;
+};
+
+/// What a robot with a memory (swbfo's map) believed when its run ended: every cell with a flag,
+/// sorted by (iy, ix).
+struct RobotMemory {
+  std::string robot;
+  Vec2 origin;              ///< the grid's lower-left corner: the arena's [m]
+  double resolution = 0.0;  ///< cell side [m]
+  std::vector<MemoryCell> cells;
+};
+
 struct RobotTrace {
   std::string name;
   Vec2 goal;
@@ -38,6 +66,9 @@ struct RobotTrace {
   double min_clearance = 0.0;
   std::vector<Sample> samples;   ///< the start, then one per recorded tick, and the last tick
   Sample last_sample;            ///< the latest tick's, recorded or not
+  /// Lidar only, when SimOptions::scan_every asks: a scan every scan_every ticks, and the last
+  /// one the robot cast.
+  std::vector<ScanRecord> scans;
 };
 
 struct Trace {
