@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -22,7 +24,12 @@ struct RunOptions {
   bool out_given = false;  ///< --out was on the command line, maybe as ""
   ScenarioOverrides overrides;
   std::string out;
+  std::string scan;  ///< --scan ROBOT: the map shows its last scan
 };
+
+/// A scan kept every half second of the run: the viewer plays them and the map draws the last.
+/// A 720-ray scan is about 4 KB of scans.csv.
+constexpr double kScanPeriod = 0.5;  // [s]
 
 /// CPU time of this process [s], whatever else the machine is doing.
 double cpu_seconds() {
@@ -34,6 +41,15 @@ double cpu_seconds() {
 int run(const RunOptions& opt) {
   std::string text;
   const Scenario scenario = load_scenario(opt.scenario, opt.overrides, text);
+  const bool lidar = scenario.sensor.model == SensorModel::Lidar;
+  if (!opt.scan.empty()) {
+    // Found before the run, not after it.
+    const auto& robots = scenario.robots;
+    if (std::none_of(robots.begin(), robots.end(), [&](const RobotSpec& r) { return r.name == opt.scan; })) {
+      throw UsageError("--scan: no robot named '" + opt.scan.substr(0, 60) + "' in " + opt.scenario);
+    }
+    if (!lidar) throw UsageError("--scan " + opt.scan.substr(0, 60) + ": the sensor is omni; a scan is the lidar's (--sensor)");
+  }
 
   // The scenario's name chooses only a directory under out/, never a path.
   const std::filesystem::path out = !opt.out_given
@@ -42,11 +58,15 @@ int run(const RunOptions& opt) {
   // An output directory that cannot be made or replaced is a usage error, found before the run.
   io::RunDirectory run_dir(out);
   const double cpu0 = cpu_seconds();
-  Simulation sim(scenario);
+  const auto scan_every = static_cast<std::size_t>(std::max(1.0, std::round(kScanPeriod / scenario.sim.dt)));
+  Simulation sim(scenario, nullptr, {.scan_every = lidar ? scan_every : 0});
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
+  // What each robot with a memory believed at the end: forage plot --memory draws it.
+  const std::vector<RobotMemory> memories = sim.memories();
   io::write_run_directory(run_dir, text, scenario, trace, summary,
-                          {.command = io::command_line(), .machine = io::machine_description()});
+                          {.command = io::command_line(), .machine = io::machine_description()},
+                          {.memories = memories, .scan_robot = opt.scan});
 
   print_outcome(scenario, summary, out.string());
   return kExitOk;
@@ -98,6 +118,7 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario, "Scenario file (YAML)")->required();
   add_override_options(cmd, opt->overrides);
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
+  cmd->add_option("--scan", opt->scan, "ROBOT: the map shows that robot's last lidar scan (lidar runs)");
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

@@ -24,5 +24,40 @@ TEST(Flags, SeedIsADecimalUint64) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Flags, ASensorOverrideIsRunAndRecorded) {
+  const auto dir = test::temp_dir("sensor-flag");
+  const std::string file = test::thesis_file("s1-one-static");
+  const std::string run = kForage + " run " + file + " --out " + (dir / "r").string() + " --sensor ";
+  // A spec that does not parse is the option's fault; a value validate() refuses names the key.
+  auto bad = test::run_command(run + "'lidar[fov=x]'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.out, "forage: --sensor fov: must be a finite number, got 'x'\n");
+  bad = test::run_command(run + "'lidar[fov=9]'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.out, file + ": --sensor fov: must be in (0, 2 pi] radians, got 9\n");
+  bad = test::run_command(run + "sonar");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.out, "forage: --sensor: must be omni or lidar[KEY=VALUE,...], got 'sonar'\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "r"));
+  // Run: summary.json and scenario.yaml record the sensor as run, and scenario.yaml runs it again.
+  const auto r = test::run_command(run + "'lidar[fov=3.14,rays=90,dropout=0.1]'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string summary = test::slurp(dir / "r" / "summary.json");
+  EXPECT_NE(summary.find("\"spec\": \"lidar[fov=3.14,rays=90,dropout=0.1]\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"model\": \"lidar\""), std::string::npos) << summary;
+  const std::string yaml = test::slurp(dir / "r" / "scenario.yaml");
+  EXPECT_NE(yaml.find("model: lidar"), std::string::npos) << yaml;
+  const auto again = test::run_command(kForage + " run " + (dir / "r" / "scenario.yaml").string() + " --out " +
+                                       (dir / "again").string());
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(test::slurp(dir / "again" / "trajectory.csv"), test::slurp(dir / "r" / "trajectory.csv"));
+  // The default is the file's omni, as summary.json says.
+  const auto omni = test::run_command(kForage + " run " + file + " --out " + (dir / "omni").string());
+  ASSERT_EQ(omni.status, 0) << omni.out;
+  EXPECT_NE(test::slurp(dir / "omni" / "summary.json").find("\"spec\": \"omni\""), std::string::npos);
+  EXPECT_NE(test::slurp(dir / "omni" / "trajectory.csv"), test::slurp(dir / "r" / "trajectory.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace forage

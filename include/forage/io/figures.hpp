@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "forage/io/run_writers.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/world/scenario.hpp"
 
@@ -37,6 +38,10 @@ struct FigureOptions {
   /// scales), within 600 px and twice the width; the time plots are 0.6 x width high. Lines and
   /// text scale with the width, so a wider image is the same figure, sharper.
   int width = 1200;
+  /// The map also shows this robot's last recorded lidar scan (RobotTrace::scans) from the pose
+  /// it was cast at: a ray to each return, a dot at it, and the rays without one faint to the
+  /// range. "" (the default) shows none. A robot of the run with scans, or InputError.
+  std::string scan_robot;
 
   /// Throws InputError (field "width") when out of range.
   void validate() const;
@@ -51,6 +56,17 @@ std::string render_figure(Figure figure, ImageFormat format, const Scenario& sce
 /// whole (a temporary, then a rename).
 void write_figures(const std::filesystem::path& dir, std::span<const Figure> figures, const Scenario& scenario,
                    const Trace& trace, const FigureOptions& options = {});
+
+/// The memory figure: what robot `robot` (an index into trace.robots) believed when its run ended,
+/// its memory map (runs, as memory.csv has them) drawn over the arena by what each cell is to it
+/// (seen free, roomy, tight, solid, closed; under the lidar, occupied evidence), the true
+/// obstacles outlined over it, and its trajectory. Same inputs, same bytes.
+std::string render_memory_figure(ImageFormat format, const Scenario& scenario, const Trace& trace, std::size_t robot,
+                                 std::span<const MemoryRun> runs, const FigureOptions& options = {});
+/// Writes memory-<robot's name as a path component>.svg and .png into dir, each whole; returns
+/// the file stem.
+std::string write_memory_figure(const std::filesystem::path& dir, const Scenario& scenario, const Trace& trace,
+                                std::size_t robot, std::span<const MemoryRun> runs, const FigureOptions& options = {});
 
 /// Colour of robot i in every figure and in the viewer, "#rrggbb", from a qualitative palette
 /// that avoids the blue of virtual obstacles, the green of goals and the red of failure markers.

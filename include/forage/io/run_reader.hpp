@@ -12,6 +12,7 @@
 
 #include "forage/io/scenario_loader.hpp"
 #include "forage/metrics/metrics.hpp"
+#include "forage/io/run_writers.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/world/scenario.hpp"
 
@@ -31,7 +32,8 @@ struct RunRecord {
   RunRecord& operator=(const RunRecord&) = delete;
 };
 
-/// Reads dir/summary.json, dir/scenario.yaml and dir/trajectory.csv, through parse_run_files.
+/// Reads dir/summary.json, dir/scenario.yaml and dir/trajectory.csv, and dir/scans.csv when
+/// there is one (a lidar run's), through parse_run_files.
 RunRecord read_run_directory(const std::filesystem::path& dir);
 
 /// The three files of a run directory as text, and their names for messages.
@@ -39,9 +41,11 @@ struct RunFiles {
   std::string_view summary_json;
   std::string_view scenario_yaml;
   std::string_view trajectory_csv;
+  std::string_view scans_csv;  ///< "" when the run has none
   std::string summary_file = "summary.json";
   std::string scenario_file = "scenario.yaml";
   std::string csv_file = "trajectory.csv";
+  std::string scans_file = "scans.csv";
 };
 
 /// What read_run_directory makes of the files' text: each parsed and checked against the others.
@@ -49,6 +53,19 @@ RunRecord parse_run_files(const RunFiles& files);
 
 /// summary.json's text (write_summary_json); file is used only in messages.
 RunSummary parse_summary_json(std::string_view text, const std::string& file);
+
+/// scans.csv's text (write_scans_csv) into the scans of run.trace.robots, which must already be
+/// named; every row must have as many ranges as the run's sensor has rays.
+void parse_scans_csv(std::string_view text, const std::string& file, RunRecord& run);
+
+/// One robot's memory as memory.csv has it (write_memory_csv).
+struct MemoryRecord {
+  std::string robot;
+  std::vector<MemoryRun> runs;
+};
+/// memory.csv's text, each robot's runs in file order. A bad row is a ScenarioError naming the
+/// file, line and column.
+std::vector<MemoryRecord> parse_memory_csv(std::string_view text, const std::string& file);
 
 /// trajectory.csv's text (write_trajectory_csv; columns after the first eight are ignored) into
 /// the samples of run.trace.robots, which must already be named; run.modes holds the modes.

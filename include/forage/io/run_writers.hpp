@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,27 @@ void write_trajectory_csv(std::ostream& out, const Trace& trace);
 /// bench's runs.csv records it (sensor_spec()).
 void write_summary_json(std::ostream& out, const RunSummary& summary, const Scenario& scenario,
                         const Provenance& provenance = {});
+
+/// Header `robot,t,x,y,yaw,ranges`: one row per recorded lidar scan (RobotTrace::scans), in robot
+/// order then time; x, y, yaw the pose it was cast from (6 decimals); ranges the rays' returns
+/// in ray order, separated by spaces, 3 decimals, `inf` for none and `-inf` for one nearer than
+/// range_min. The rays' angles are the scenario's sensor's (lidar_geometry()).
+void write_scans_csv(std::ostream& out, const Trace& trace);
+
+/// A robot's memory as runs of cells along a row that believe the same: each from the corner
+/// (lower-left) of its first cell, `cells` cells of side `cell` along +x.
+struct MemoryRun {
+  Vec2 corner;             ///< [m]
+  double cell = 0.0;       ///< [m]
+  std::uint32_t cells = 1;
+  std::uint8_t flags = 0;  ///< MapFlag bits
+  double log_odds = 0.0;   ///< the lidar's evidence of occupancy, 2 decimals (0 with omni)
+};
+/// The runs of a memory, row by row from the lowest; the log-odds rounded as the file has them.
+std::vector<MemoryRun> memory_runs(const RobotMemory& memory);
+/// Header `robot,x,y,cell,cells,flags,log_odds`: each robot's memory_runs(), in robot order;
+/// flags the names of the MapFlag bits joined by '|' (seen, roomy, tight, solid, closed).
+void write_memory_csv(std::ostream& out, std::span<const RobotMemory> memories);
 
 /// Writes content to path whole: a temporary in the same directory, then rename over path.
 /// Throws std::runtime_error naming the path when it cannot.
@@ -60,9 +82,17 @@ class RunDirectory {
   bool committed_ = false;
 };
 
+/// What a run directory gets besides the trace: the robots' memories at the end (memory.csv) and
+/// the map figure's options (FigureOptions::scan_robot).
+struct RunExtras {
+  std::span<const RobotMemory> memories;
+  std::string scan_robot;  ///< "" = none
+};
+
 /// Writes the files of a run (as below) into run.staging(), then commits it.
 void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary, const Provenance& provenance = {});
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance = {},
+                         const RunExtras& extras = {});
 
 /// Makes dir if needed and checks that a file can be written in it; throws InputError (field
 /// "--out") naming it when not. For outputs that are resumed or merged in place (bench).
@@ -84,7 +114,8 @@ std::string path_component(std::string_view name);
 /// Everything a run leaves in dir: trajectory.csv; the figures map, heading and distance, each
 /// as .svg and .png (figures.hpp); viewer.html (viewer.hpp); scenario.yaml, the scenario as it
 /// ran (resolved_scenario(): overrides applied, derived defaults written out); scenario.given.yaml
-/// (scenario_text, the file as given, its grid paths made absolute); and last summary.json, so
+/// (scenario_text, the file as given, its grid paths made absolute); scans.csv when the trace
+/// has lidar scans; memory.csv when extras has memories; and last summary.json, so
 /// that its presence means the directory is complete. Creates dir if needed; written whole,
 /// through a RunDirectory.
 void write_run_directory(const std::filesystem::path& dir, std::string_view scenario_text, const Scenario& scenario,

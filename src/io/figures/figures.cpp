@@ -15,6 +15,8 @@
 
 #include "forage/error.hpp"
 #include "forage/io/run_writers.hpp"
+#include "forage/planning/memory_map.hpp"
+#include "forage/sim/robot_step.hpp"
 #include "figures/cairo_canvas.hpp"
 #include "figures/grid_image.hpp"
 
@@ -142,15 +144,60 @@ struct RobotSeries {
   bool failed() const { return status == RobotStatus::Stuck || status == RobotStatus::Collided; }
 };
 
+/// A scan to draw: its robot, the pose, and each ray's direction and return as scans.csv has them.
+struct ScanView {
+  std::size_t robot = 0;
+  double t = 0.0;
+  Vec2 origin;
+  std::vector<Vec2> directions;
+  std::vector<double> ranges;  // +inf none, -inf too near
+  double range_max = 0.0;
+  double radius = 0.0;  // the body's [m]
+};
+
 struct RunView {
   const Scenario& scenario;
   std::vector<RobotSeries> robots;
   std::vector<VirtualObstacle> virtuals;
   double t_end = 0.0;  // the last sample's time [s]
+  std::optional<ScanView> scan;
 };
 
-RunView prepare(const Scenario& scenario, const Trace& trace) {
+/// A range as scans.csv stores it (3 decimals), read back.
+double as_scan_csv(double v) {
+  if (std::isinf(v)) return v;
+  std::array<char, 64> buf{};
+  const auto end = fmt::format_to_n(buf.data(), buf.size() - 1, "{:.3f}", v).out;
+  double out = v;
+  std::from_chars(buf.data(), end, out);
+  return out;
+}
+
+/// The last scan of robot `name`, or InputError naming what is missing.
+ScanView last_scan(const Scenario& scenario, const Trace& trace, const std::string& name) {
+  const auto it = std::find_if(trace.robots.begin(), trace.robots.end(), [&](const RobotTrace& r) { return r.name == name; });
+  if (it == trace.robots.end()) throw InputError("--scan", "--scan: no robot named '" + name.substr(0, 60) + "' in the run");
+  if (it->scans.empty()) {
+    throw InputError("--scan", "--scan " + name.substr(0, 60) + ": the run recorded no scans (they are kept under the lidar)");
+  }
+  const ScanRecord& s = it->scans.back();
+  const LaserScan geometry = lidar_geometry(scenario.sensor);
+  ScanView v{.robot = static_cast<std::size_t>(it - trace.robots.begin()),
+             .t = as_csv(s.t),
+             .origin = {as_csv(s.pose.position.x), as_csv(s.pose.position.y)},
+             .range_max = geometry.range_max,
+             .radius = scenario.robot.radius};
+  const double yaw = as_csv(s.pose.yaw);
+  for (std::size_t k = 0; k < s.ranges.size(); ++k) {
+    v.directions.push_back(from_angle(yaw + geometry.angle(k)));
+    v.ranges.push_back(as_scan_csv(s.ranges[k]));
+  }
+  return v;
+}
+
+RunView prepare(const Scenario& scenario, const Trace& trace, const std::string& scan_robot = "") {
   RunView run{.scenario = scenario};
+  if (!scan_robot.empty()) run.scan = last_scan(scenario, trace, scan_robot);
   for (std::size_t i = 0; i < trace.robots.size(); ++i) {
     const RobotTrace& r = trace.robots[i];
     RobotSeries s{.name = r.name, .index = i, .goal = r.goal, .status = r.status, .end_time = as_json(r.end_time)};
@@ -574,6 +621,42 @@ void draw_shape(cairo_t* cr, const Page& page, const Shape& shape, Vec2 offset, 
   }
 }
 
+/// The scan's rays in its robot's colour: to each return, with a dot there; the rays without
+/// one, faint, to the range; the body where it was cast, outlined.
+void draw_scan(cairo_t* cr, const Page& page, const ScanView& s) {
+  const Axes& a = page.axes;
+  const double u = page.u;
+  const Rgb colour = rgb(robot_colour(s.robot));
+  const Vec2 o = a.at(s.origin);
+  cairo_set_line_width(cr, 0.6 * u);
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool hits = pass == 1;
+    for (std::size_t k = 0; k < s.ranges.size(); ++k) {
+      const double r = s.ranges[k];
+      if (r == -std::numeric_limits<double>::infinity() || std::isfinite(r) != hits) continue;
+      const Vec2 end = a.at(s.origin + s.directions[k] * (hits ? r : s.range_max));
+      cairo_move_to(cr, o.x, o.y);
+      cairo_line_to(cr, end.x, end.y);
+    }
+    set_colour(cr, hits ? colour : kInk, hits ? 0.35 : 0.06);
+    cairo_stroke(cr);
+  }
+  set_colour(cr, colour);
+  for (std::size_t k = 0; k < s.ranges.size(); ++k) {
+    if (!std::isfinite(s.ranges[k])) continue;
+    const Vec2 p = a.at(s.origin + s.directions[k] * s.ranges[k]);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.x, p.y, 1.6 * u, 0.0, 2.0 * kPi);
+  }
+  cairo_fill(cr);
+  const double scale = a.width / (a.x1 - a.x0);
+  cairo_new_path(cr);
+  cairo_arc(cr, o.x, o.y, std::max(s.radius * scale, 3.0 * u), 0.0, 2.0 * kPi);
+  set_colour(cr, kInk);
+  cairo_set_line_width(cr, 1.2 * u);
+  cairo_stroke(cr);
+}
+
 void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
   const Axes& a = page.axes;
   const double u = page.u;
@@ -631,6 +714,7 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
     polyline_path(cr, pts);
     cairo_stroke(cr);
   }
+  if (run.scan) draw_scan(cr, page, *run.scan);
   for (const RobotSeries& r : run.robots) {
     if (!r.p.empty()) start_marker(cr, a.at(r.p.front()), rgb(robot_colour(r.index)), u);
   }
@@ -701,6 +785,18 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
                       set_colour(c, kObstacle);
                       cairo_rectangle(c, p.x + 2.0 * u, p.y - 6.0 * u, 11.0 * u, 12.0 * u);
                       cairo_fill(c);
+                    }});
+  }
+  if (run.scan) {
+    const Rgb colour = rgb(robot_colour(run.scan->robot));
+    keys.push_back({fmt::format("scan at {:.1f} s", run.scan->t), [u, colour](cairo_t* c, Vec2 p) {
+                      set_colour(c, colour, 0.6);
+                      cairo_set_line_width(c, 0.8 * u);
+                      for (const double dy : {-6.0, 0.0, 6.0}) {
+                        cairo_move_to(c, p.x - 12.0 * u, p.y);
+                        cairo_line_to(c, p.x + 10.0 * u, p.y + dy * u);
+                      }
+                      cairo_stroke(c);
                     }});
   }
   if (!run.virtuals.empty()) {
@@ -872,6 +968,122 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
   draw_legend(cr, page, run, keys);
 }
 
+/// What a memory cell is to its robot, most telling first, with its colour and legend text.
+struct MemoryKind {
+  std::string_view text;
+  Rgb colour;
+};
+// The legend's words are short (its column is 260 px); docs/algorithms/swbfo-memory.md and
+// README's "Read the figures" say what each means.
+constexpr std::array<MemoryKind, 6> kMemoryKinds = {{{"solid", rgb("#1a1a1a")},
+                                                     {"occupied (lidar)", rgb("#7a4a2a")},
+                                                     {"tight", rgb("#8c8c8c")},
+                                                     {"closed", rgb("#e6ab02")},
+                                                     {"roomy", rgb("#c9c9c9")},
+                                                     {"seen, free", rgb("#e3eedd")}}};
+
+std::size_t memory_kind(const MemoryRun& r) {
+  if (r.flags & kMapSolid) return 0;
+  if (r.log_odds >= MemoryMap::kLogOddsOccupied) return 1;
+  if (r.flags & kMapTight) return 2;
+  if (r.flags & kMapClosed) return 3;
+  if (r.flags & kMapRoomy) return 4;
+  return 5;
+}
+
+void draw_memory(cairo_t* cr, const Page& page, const RunView& run, std::size_t robot, std::span<const MemoryRun> runs) {
+  const Axes& a = page.axes;
+  const double u = page.u;
+  page_background(cr);
+  const Aabb& b = run.scenario.bounds;
+  const Vec2 lo = a.at({b.min.x, b.max.y});
+  const Vec2 hi = a.at({b.max.x, b.min.y});
+  cairo_save(cr);
+  clip_to_axes(cr, a);
+  set_colour(cr, kOutside);
+  cairo_rectangle(cr, a.left, a.top, a.width, a.height);
+  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  cairo_fill(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  draw_grid(cr, page);
+  // One path a kind, lightest first, so the telling cells stay on top where they touch.
+  std::array<bool, kMemoryKinds.size()> present{};
+  for (std::size_t kind = kMemoryKinds.size(); kind-- > 0;) {
+    for (const MemoryRun& r : runs) {
+      if (memory_kind(r) != kind) continue;
+      present[kind] = true;
+      const Vec2 p0 = a.at(r.corner + Vec2{0.0, r.cell});
+      const Vec2 p1 = a.at(r.corner + Vec2{r.cell * r.cells, 0.0});
+      cairo_rectangle(cr, p0.x, p0.y, p1.x - p0.x, p1.y - p0.y);
+    }
+    set_colour(cr, kMemoryKinds[kind].colour);
+    cairo_fill(cr);
+  }
+  // The truth, outlined over the belief.
+  for (const Obstacle& o : run.scenario.obstacles) {
+    if (std::holds_alternative<Grid>(o.shape)) {
+      draw_occupancy(cr, page, std::get<Grid>(o.shape), {}, 0.35);
+      continue;
+    }
+    shape_path(cr, a, o.shape, {});
+    set_colour(cr, kFail, 0.8);
+    cairo_set_line_width(cr, 1.2 * u);
+    cairo_stroke(cr);
+  }
+  const RobotSeries& r = run.robots[robot];
+  std::vector<Vec2> pts;
+  for (Vec2 p : r.p) pts.push_back(a.at(p));
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  set_colour(cr, rgb(robot_colour(r.index)));
+  cairo_set_line_width(cr, 2.0 * u);
+  polyline_path(cr, pts);
+  cairo_stroke(cr);
+  if (!r.p.empty()) start_marker(cr, a.at(r.p.front()), rgb(robot_colour(r.index)), u);
+  goal_marker(cr, a.at(r.goal), u);
+  if (r.failed() && !r.p.empty()) failure_marker(cr, a.at(r.p.back()), r.status, u);
+  cairo_restore(cr);
+
+  set_colour(cr, rgb("#999999"));
+  cairo_set_line_width(cr, 1.0 * u);
+  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
+  cairo_stroke(cr);
+  draw_frame(cr, page, "x [m]", "y [m]", "memory of " + r.name + " \u00b7 " + title_of(run.scenario));
+
+  std::vector<LegendRow> keys;
+  for (std::size_t kind = 0; kind < kMemoryKinds.size(); ++kind) {
+    if (!present[kind]) continue;
+    const Rgb c = kMemoryKinds[kind].colour;
+    keys.push_back({std::string(kMemoryKinds[kind].text), [u, c](cairo_t* cx, Vec2 p) {
+                      set_colour(cx, c);
+                      cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+                      cairo_fill_preserve(cx);
+                      set_colour(cx, rgb("#999999"));
+                      cairo_set_line_width(cx, 0.8 * u);
+                      cairo_stroke(cx);
+                    }});
+  }
+  keys.push_back({"unknown (free to it)", [u](cairo_t* cx, Vec2 p) {
+                    set_colour(cx, kWhite);
+                    cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+                    cairo_fill_preserve(cx);
+                    set_colour(cx, rgb("#999999"));
+                    cairo_set_line_width(cx, 0.8 * u);
+                    cairo_stroke(cx);
+                  }});
+  keys.push_back({"true obstacle", [u](cairo_t* cx, Vec2 p) {
+                    set_colour(cx, kFail, 0.8);
+                    cairo_set_line_width(cx, 1.2 * u);
+                    cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+                    cairo_stroke(cx);
+                  }});
+  keys.push_back({"start", [u](cairo_t* cx, Vec2 p) { start_marker(cx, p, rgb("#bbbbbb"), u); }});
+  keys.push_back({"goal", [u](cairo_t* cx, Vec2 p) { goal_marker(cx, p, u); }});
+  RunView one{.scenario = run.scenario, .robots = {r}, .virtuals = {}, .t_end = run.t_end};
+  draw_legend(cr, page, one, keys);
+}
+
 std::string render(const RunView& run, Figure figure, ImageFormat format, const FigureOptions& options) {
   options.validate();
   const Page page = figure == Figure::Map ? map_page(run, options.width) : series_page(figure, run, options.width);
@@ -891,12 +1103,31 @@ std::string render(const RunView& run, Figure figure, ImageFormat format, const 
 
 std::string render_figure(Figure figure, ImageFormat format, const Scenario& scenario, const Trace& trace,
                           const FigureOptions& options) {
-  return render(prepare(scenario, trace), figure, format, options);
+  return render(prepare(scenario, trace, options.scan_robot), figure, format, options);
+}
+
+std::string render_memory_figure(ImageFormat format, const Scenario& scenario, const Trace& trace, std::size_t robot,
+                                 std::span<const MemoryRun> runs, const FigureOptions& options) {
+  options.validate();
+  if (robot >= trace.robots.size()) throw InputError("--memory", "--memory: no such robot in the run");
+  const RunView run = prepare(scenario, trace);
+  const Page page = map_page(run, options.width);
+  return detail::render_canvas(
+      format == ImageFormat::Svg, page.width, page.height, [&](cairo_t* cr) { draw_memory(cr, page, run, robot, runs); },
+      "memory figure");
+}
+
+std::string write_memory_figure(const std::filesystem::path& dir, const Scenario& scenario, const Trace& trace,
+                                std::size_t robot, std::span<const MemoryRun> runs, const FigureOptions& options) {
+  const std::string stem = "memory-" + path_component(trace.robots.at(robot).name);
+  write_file_atomic(dir / (stem + ".svg"), render_memory_figure(ImageFormat::Svg, scenario, trace, robot, runs, options));
+  write_file_atomic(dir / (stem + ".png"), render_memory_figure(ImageFormat::Png, scenario, trace, robot, runs, options));
+  return stem;
 }
 
 void write_figures(const std::filesystem::path& dir, std::span<const Figure> figures, const Scenario& scenario,
                    const Trace& trace, const FigureOptions& options) {
-  const RunView run = prepare(scenario, trace);
+  const RunView run = prepare(scenario, trace, options.scan_robot);
   for (Figure f : figures) {
     const std::string stem(to_string(f));
     write_file_atomic(dir / (stem + ".svg"), render(run, f, ImageFormat::Svg, options));

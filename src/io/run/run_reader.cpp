@@ -6,6 +6,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <limits>
+#include <system_error>
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 #include <vector>
@@ -183,6 +186,116 @@ void parse_trajectory_csv(std::string_view text, const std::string& file, RunRec
   if (header) throw ScenarioError(file, "", 0, 0, "empty, expected a header line");
 }
 
+namespace {
+
+/// A real of a CSV field, or a ScenarioError naming the column.
+double csv_number(std::string_view f, const std::string& file, int line, const char* column) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (f.empty() || ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(v)) {
+    throw ScenarioError(file, column, line, 0, fmt::format("not a number: '{}'", f.substr(0, 40)));
+  }
+  return v;
+}
+
+/// The header line, or a ScenarioError saying what it should be.
+void expect_header(CsvReader& reader, std::vector<std::string>& fields, const std::string& file, std::string_view header) {
+  if (!reader.next(fields)) throw ScenarioError(file, "", 0, 0, fmt::format("empty, expected the header {}", header));
+  std::string got;
+  for (const std::string& f : fields) got += (got.empty() ? "" : ",") + csv_field(f);
+  if (got != header) {
+    throw ScenarioError(file, "", static_cast<int>(reader.line()), 0,
+                        fmt::format("the header must be {}; got '{}'", header, got.substr(0, 80)));
+  }
+}
+
+}  // namespace
+
+void parse_scans_csv(std::string_view text, const std::string& file, RunRecord& run) {
+  std::unordered_map<std::string_view, std::size_t> index;
+  for (std::size_t i = 0; i < run.trace.robots.size(); ++i) index.emplace(run.trace.robots[i].name, i);
+  const auto rays = static_cast<std::size_t>(run.scenario.sensor.rays);
+  std::vector<std::string> fields;
+  CsvReader reader(text);
+  expect_header(reader, fields, file, "robot,t,x,y,yaw,ranges");
+  while (reader.next(fields)) {
+    const int line = static_cast<int>(reader.line());
+    if (fields.size() == 1 && fields[0].empty()) continue;
+    if (fields.size() != 6) throw ScenarioError(file, "", line, 0, fmt::format("expected 6 fields, got {}", fields.size()));
+    const auto robot = index.find(fields[0]);
+    if (robot == index.end()) {
+      throw ScenarioError(file, "robot", line, 0, fmt::format("no robot named '{}' in the run", fields[0].substr(0, 60)));
+    }
+    ScanRecord s{.t = csv_number(fields[1], file, line, "t"),
+                 .pose = {{csv_number(fields[2], file, line, "x"), csv_number(fields[3], file, line, "y")},
+                          csv_number(fields[4], file, line, "yaw")}};
+    const std::string_view list = fields[5];
+    std::size_t pos = 0;
+    while (pos <= list.size() && s.ranges.size() <= rays) {
+      const std::size_t space = std::min(list.find(' ', pos), list.size());
+      const std::string_view item = list.substr(pos, space - pos);
+      if (item == "inf" || item == "-inf") {
+        s.ranges.push_back(item == "inf" ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity());
+      } else {
+        const double v = csv_number(item, file, line, "ranges");
+        if (v < 0.0) throw ScenarioError(file, "ranges", line, 0, fmt::format("a range must be >= 0, got {}", item));
+        s.ranges.push_back(static_cast<float>(v));
+      }
+      pos = space + 1;
+    }
+    if (s.ranges.size() != rays) {
+      throw ScenarioError(file, "ranges", line, 0,
+                          fmt::format("expected {} ranges, the sensor's rays, got {}{}", rays,
+                                      std::min(s.ranges.size(), rays + 1), s.ranges.size() > rays ? " or more" : ""));
+    }
+    run.trace.robots[robot->second].scans.push_back(std::move(s));
+  }
+}
+
+std::vector<MemoryRecord> parse_memory_csv(std::string_view text, const std::string& file) {
+  static constexpr std::pair<std::string_view, std::uint8_t> kFlags[] = {
+      {"seen", 16}, {"roomy", 1}, {"tight", 2}, {"solid", 4}, {"closed", 8}};
+  std::vector<MemoryRecord> out;
+  std::vector<std::string> fields;
+  CsvReader reader(text);
+  expect_header(reader, fields, file, "robot,x,y,cell,cells,flags,log_odds");
+  while (reader.next(fields)) {
+    const int line = static_cast<int>(reader.line());
+    if (fields.size() == 1 && fields[0].empty()) continue;
+    if (fields.size() != 7) throw ScenarioError(file, "", line, 0, fmt::format("expected 7 fields, got {}", fields.size()));
+    if (out.empty() || out.back().robot != fields[0]) out.push_back({fields[0], {}});
+    MemoryRun r{.corner = {csv_number(fields[1], file, line, "x"), csv_number(fields[2], file, line, "y")},
+                .cell = csv_number(fields[3], file, line, "cell")};
+    if (std::abs(r.corner.x) > kMaxCoordinate || std::abs(r.corner.y) > kMaxCoordinate) {
+      throw ScenarioError(file, "x", line, 0, fmt::format("too far to draw: |x| and |y| must be <= {}", kMaxCoordinate));
+    }
+    if (!(r.cell > 0.0) || r.cell > kMaxCoordinate) throw ScenarioError(file, "cell", line, 0, "must be > 0 and drawable");
+    std::uint32_t cells = 0;
+    const std::string& n = fields[4];
+    const auto [ptr, ec] = std::from_chars(n.data(), n.data() + n.size(), cells);
+    if (n.empty() || ec != std::errc() || ptr != n.data() + n.size() || cells == 0) {
+      throw ScenarioError(file, "cells", line, 0, fmt::format("not a count >= 1: '{}'", n.substr(0, 40)));
+    }
+    r.cells = cells;
+    std::string_view names = fields[5];
+    while (!names.empty()) {
+      const std::size_t bar = std::min(names.find('|'), names.size());
+      const std::string_view name = names.substr(0, bar);
+      const auto* it = std::find_if(std::begin(kFlags), std::end(kFlags), [&](const auto& f) { return f.first == name; });
+      if (it == std::end(kFlags)) {
+        throw ScenarioError(file, "flags", line, 0,
+                            fmt::format("unknown flag '{}' (seen, roomy, tight, solid, closed)", name.substr(0, 40)));
+      }
+      r.flags |= it->second;
+      names.remove_prefix(std::min(bar + 1, names.size()));
+    }
+    if (r.flags == 0) throw ScenarioError(file, "flags", line, 0, "empty: a remembered cell has a flag");
+    r.log_odds = csv_number(fields[6], file, line, "log_odds");
+    out.back().runs.push_back(r);
+  }
+  return out;
+}
+
 RunRecord read_run_directory(const std::filesystem::path& dir) {
   RunFiles files{.summary_file = (dir / "summary.json").string(),
                  .scenario_file = (dir / "scenario.yaml").string(),
@@ -193,6 +306,11 @@ RunRecord read_run_directory(const std::filesystem::path& dir) {
   files.summary_json = summary;
   files.scenario_yaml = scenario;
   files.trajectory_csv = csv;
+  std::string scans;
+  files.scans_file = (dir / "scans.csv").string();
+  std::error_code ec;
+  if (std::filesystem::exists(files.scans_file, ec)) scans = read_text_file(files.scans_file);
+  files.scans_csv = scans;
   return parse_run_files(files);
 }
 
@@ -229,6 +347,12 @@ RunRecord parse_run_files(const RunFiles& files) {
   run.trace.virtual_obstacles = s.virtual_obstacles;
 
   parse_trajectory_csv(files.trajectory_csv, files.csv_file, run);
+  if (!files.scans_csv.empty()) {
+    if (sc.sensor.model != SensorModel::Lidar) {
+      throw ScenarioError(files.scans_file, "", 0, 0, "scans of a run whose sensor is not a lidar (scenario.yaml)");
+    }
+    parse_scans_csv(files.scans_csv, files.scans_file, run);
+  }
   return run;
 }
 

@@ -1,5 +1,6 @@
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
+#include "forage/planning/memory_map.hpp"
 
 #include <fmt/format.h>
 
@@ -46,6 +47,80 @@ void write_trajectory_csv(std::ostream& out, const Trace& trace) {
     if (buf.size() > (1u << 16)) {
       out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
       buf.clear();
+    }
+  }
+  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+}
+
+void write_scans_csv(std::ostream& out, const Trace& trace) {
+  std::string buf = "robot,t,x,y,yaw,ranges\n";
+  for (const RobotTrace& r : trace.robots) {
+    const std::string name = csv_field(r.name);
+    for (const ScanRecord& s : r.scans) {
+      fmt::format_to(std::back_inserter(buf), "{},{:.6f},{:.6f},{:.6f},{:.6f},", name, s.t, s.pose.position.x,
+                     s.pose.position.y, s.pose.yaw);
+      for (std::size_t k = 0; k < s.ranges.size(); ++k) {
+        if (k > 0) buf += ' ';
+        const double v = s.ranges[k];
+        if (std::isinf(v)) buf += v > 0.0 ? "inf" : "-inf";
+        else fmt::format_to(std::back_inserter(buf), "{:.3f}", v);
+      }
+      buf += '\n';
+      if (buf.size() > (1u << 16)) {
+        out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
+    }
+  }
+  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+}
+
+std::vector<MemoryRun> memory_runs(const RobotMemory& m) {
+  std::vector<MemoryRun> out;
+  // Runs join cells that the file could not tell apart: the same flags and the same log-odds
+  // at its 2 decimals.
+  const auto rounded = [](float v) { return std::round(static_cast<double>(v) * 100.0) / 100.0 + 0.0; };
+  std::int32_t last_ix = 0, last_iy = 0;
+  for (const MemoryCell& c : m.cells) {
+    const double l = rounded(c.log_odds);
+    if (!out.empty() && c.iy == last_iy && c.ix == last_ix + 1 && out.back().flags == c.flags && out.back().log_odds == l) {
+      ++out.back().cells;
+    } else {
+      out.push_back({.corner = {m.origin.x + c.ix * m.resolution, m.origin.y + c.iy * m.resolution},
+                     .cell = m.resolution,
+                     .cells = 1,
+                     .flags = c.flags,
+                     .log_odds = l});
+    }
+    last_ix = c.ix;
+    last_iy = c.iy;
+  }
+  return out;
+}
+
+std::string memory_flag_names(std::uint8_t flags) {
+  static constexpr std::pair<std::uint8_t, std::string_view> kNames[] = {
+      {kMapSeen, "seen"}, {kMapRoomy, "roomy"}, {kMapTight, "tight"}, {kMapSolid, "solid"}, {kMapClosed, "closed"}};
+  std::string out;
+  for (const auto& [bit, name] : kNames) {
+    if ((flags & bit) == 0) continue;
+    if (!out.empty()) out += '|';
+    out += name;
+  }
+  return out;
+}
+
+void write_memory_csv(std::ostream& out, std::span<const RobotMemory> memories) {
+  std::string buf = "robot,x,y,cell,cells,flags,log_odds\n";
+  for (const RobotMemory& m : memories) {
+    const std::string name = csv_field(m.robot);
+    for (const MemoryRun& r : memory_runs(m)) {
+      fmt::format_to(std::back_inserter(buf), "{},{:.6f},{:.6f},{:.6f},{},{},{:.2f}\n", name, r.corner.x, r.corner.y,
+                     r.cell, r.cells, memory_flag_names(r.flags), r.log_odds);
+      if (buf.size() > (1u << 16)) {
+        out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
     }
   }
   out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
@@ -154,9 +229,17 @@ bool is_stale(const std::string& file, std::string_view marker) {
 bool is_run_file(const std::string& file) {
   static const std::string kFiles[] = {"trajectory.csv", "summary.json", "scenario.yaml", "scenario.given.yaml",
                                        "viewer.html",    "map.svg",      "map.png",       "heading.svg",
-                                       "heading.png",    "distance.svg", "distance.png"};
+                                       "heading.png",    "distance.svg", "distance.png",  "scans.csv",
+                                       "memory.csv"};
   for (const std::string& f : kFiles) {
     if (file == f || file.starts_with(f + ".tmp.")) return true;
+  }
+  // forage plot --memory ROBOT's figures.
+  if (file.starts_with("memory-")) {
+    for (const char* ext : {".svg", ".png"}) {
+      const std::size_t at = file.find(ext, 7);
+      if (at != std::string::npos && (at + 4 == file.size() || file.compare(at + 4, 5, ".tmp.") == 0)) return true;
+    }
   }
   return false;
 }
@@ -306,7 +389,8 @@ void RunDirectory::commit() {
 }
 
 void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
-                         const Trace& trace, const RunSummary& summary, const Provenance& provenance) {
+                         const Trace& trace, const RunSummary& summary, const Provenance& provenance,
+                         const RunExtras& extras) {
   const fs::path& dir = run.staging();
   auto write = [&](const char* name, auto&& writer) {
     std::ostringstream s;
@@ -314,7 +398,10 @@ void write_run_directory(RunDirectory& run, std::string_view scenario_text, cons
     write_file_atomic(dir / name, s.str());
   };
   write("trajectory.csv", [&](std::ostream& s) { write_trajectory_csv(s, trace); });
-  write_figures(dir, kAllFigures, scenario, trace);
+  write_figures(dir, kAllFigures, scenario, trace, {.scan_robot = extras.scan_robot});
+  const bool scans = std::any_of(trace.robots.begin(), trace.robots.end(), [](const RobotTrace& r) { return !r.scans.empty(); });
+  if (scans) write("scans.csv", [&](std::ostream& s) { write_scans_csv(s, trace); });
+  if (!extras.memories.empty()) write("memory.csv", [&](std::ostream& s) { write_memory_csv(s, extras.memories); });
   write("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); });
   write_file_atomic(dir / "scenario.yaml", scenario_yaml(resolved_scenario(scenario)));
   write_file_atomic(dir / "scenario.given.yaml", with_absolute_grid_paths(scenario_text, scenario));
