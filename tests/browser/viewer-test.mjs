@@ -54,6 +54,21 @@ function expectedAt(samples, t) {
 
 const angleGap = (a, b) => Math.abs(Math.atan2(Math.sin(a - b), Math.cos(a - b)));
 
+/** scans.csv (a lidar run's) as robot name -> [{t, x, y, yaw, ranges}], or null without one. */
+function readScans(file) {
+  if (!fs.existsSync(file)) return null;
+  const scans = new Map();
+  for (const line of fs.readFileSync(file, "utf8").trimEnd().split("\n").slice(1)) {
+    const [name, t, x, y, yaw, ranges] = line.split(",");
+    if (!scans.has(name)) scans.set(name, []);
+    scans.get(name).push({ t: Number(t), x: Number(x), y: Number(y), yaw: Number(yaw),
+                           ranges: ranges.split(" ").map(Number) });
+  }
+  return scans;
+}
+// The sensor run-viewer-test gives the lidar run: 360 rays over 4.71 rad, centred on the heading.
+const FOV = 4.71, RAYS = 360;
+
 async function main() {
   const robots = readTrajectory(path.join(runDir, "trajectory.csv"));
   const failures = [];
@@ -133,6 +148,42 @@ async function main() {
     if (!(paused > 0)) failures.push("play did not move time forwards");
     if (later.playing || later.t !== paused) failures.push("pause did not stop time");
     console.log(`play: ${paused.toFixed(2)} s after 0.8 s at 10x, then paused`);
+
+    // Under the lidar: a click on a robot's legend row selects it, and the page draws its latest
+    // scan, each return where scans.csv puts it.
+    const scans = readScans(path.join(runDir, "scans.csv"));
+    const names = [...robots.keys()];
+    if (scans !== null) {
+      let shownScans = 0;
+      for (const index of [1, 0]) {
+        await page.locator("#legend div").nth(index).click();
+        const selected = await page.evaluate(() => window.forageViewer.selected());
+        if (selected !== index) failures.push(`a click on legend row ${index} selected robot ${selected}`);
+        const mine = scans.get(names[index]);
+        if (!mine) { failures.push(`no scans of ${names[index]} in scans.csv`); continue; }
+        for (const f of [0, 0.4, 1]) {
+          const want = mine[Math.round(f * (mine.length - 1))];
+          await page.locator("#time").fill(String(want.t));
+          const got = await page.evaluate(() => window.forageViewer.scan());
+          if (got === null) { failures.push(`${names[index]} at ${want.t} s: no scan drawn`); continue; }
+          if (Math.abs(got.t - want.t) > 1e-6) failures.push(`${names[index]} at ${want.t} s: the scan of ${got.t} s`);
+          const returns = want.ranges.filter((r, k) => k % (RAYS / 180) === 0 && Number.isFinite(r) && r > 0).length;
+          if (got.hits.length !== returns) failures.push(`${names[index]} at ${want.t} s: ${got.hits.length} returns drawn, ${returns} in scans.csv`);
+          for (const [k, x, y] of got.hits) {
+            const a = want.yaw - FOV / 2 + (FOV / (RAYS - 1)) * k;
+            const ex = want.x + want.ranges[k] * Math.cos(a), ey = want.y + want.ranges[k] * Math.sin(a);
+            if (!(Math.hypot(x - ex, y - ey) <= 0.02)) {
+              failures.push(`${names[index]} at ${want.t} s, ray ${k}: drawn at (${x}, ${y}), scans.csv (${ex}, ${ey})`);
+              break;
+            }
+          }
+          shownScans += 1;
+        }
+      }
+      console.log(`scans: ${shownScans} checked against scans.csv`);
+    } else if ((await page.evaluate(() => window.forageViewer.scan())) !== null) {
+      failures.push("an omni run's page draws a scan");
+    }
 
     await page.locator("#time").fill(String(times[3]));
     await page.screenshot({ path: screenshot });

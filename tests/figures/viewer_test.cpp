@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -79,6 +80,41 @@ TEST(Viewer, NamesAreEscaped) {
   EXPECT_EQ(scripts, 2u);
   EXPECT_NE(html.find("<title>a&lt;/title&gt;&lt;b&gt;&amp; \u00b7"), std::string::npos);
   EXPECT_EQ(data_of(html)["robots"][0]["name"], "</script><script>alert(1)</script>");
+}
+
+TEST(Viewer, ALidarRunCarriesItsScansDecimated) {
+  Scenario s = test::thesis("s2-u-shape");
+  s.sensor.model = SensorModel::Lidar;  // 720 rays over 270 degrees, the default lidar
+  Simulation sim(s, nullptr, {.scan_every = 10});
+  const Trace& trace = sim.run();
+  const auto& scans = trace.robots[0].scans;
+  const auto data = data_of(viewer_of(s, trace));
+  const auto& scan = data["robots"][0]["scan"];
+  EXPECT_EQ(scan["step"].get<int>(), 4);  // 720 rays, at most 180 in the page
+  EXPECT_NEAR(scan["a0"].get<double>(), -0.5 * s.sensor.fov, 1e-6);
+  EXPECT_NEAR(scan["da"].get<double>(), s.sensor.fov / 719.0, 1e-8);
+  ASSERT_EQ(scan["r"].size(), scans.size());
+  ASSERT_EQ(scan["t"].size(), scans.size());
+  std::size_t hits = 0;
+  for (std::size_t k = 0; k < scans.size(); k += 7) {
+    EXPECT_NEAR(scan["t"][k].get<double>(), scans[k].t, 1e-6);
+    EXPECT_NEAR(scan["x"][k].get<double>(), scans[k].pose.position.x, 1e-4);
+    ASSERT_EQ(scan["r"][k].size(), 180u);
+    for (std::size_t i = 0; i < 180; ++i) {
+      const double want = scans[k].ranges[4 * i];
+      const double got = scan["r"][k][i].get<double>();
+      if (std::isfinite(want)) {
+        EXPECT_NEAR(got, want, 0.005);
+        ++hits;
+      } else {
+        EXPECT_EQ(got, 0.0);
+      }
+    }
+  }
+  EXPECT_GT(hits, 0u);
+  // An omni run's page has no scan at all.
+  Simulation omni(test::thesis("s2-u-shape"), nullptr, {.scan_every = 10});
+  EXPECT_FALSE(data_of(viewer_of(test::thesis("s2-u-shape"), omni.run()))["robots"][0].contains("scan"));
 }
 
 }  // namespace

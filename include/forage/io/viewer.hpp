@@ -5,8 +5,12 @@
 // from the moment they were created; play/pause, a time slider, a speed control and a readout
 // of t. For tests and scripts the page exposes
 //   window.forageViewer = {duration, time(), setTime(t), robotPositions() -> [{name, x, y, yaw}],
-//                          play(), pause(), playing()}
-// and the slider is <input type="range" id="time">, in seconds.
+//                          play(), pause(), playing(), select(i), selected(),
+//                          scan() -> {t, hits: [[ray, x, y]]} | null}
+// and the slider is <input type="range" id="time">, in seconds. Under the lidar, the run's
+// recorded scans (RobotTrace::scans) come inline too, at most kViewerRays rays each: the page
+// draws the latest scan of the selected robot (a click on its legend row; the first robot at
+// first) as it plays, a ray to each return.
 
 #include <ostream>
 

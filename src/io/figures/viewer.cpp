@@ -3,17 +3,23 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <variant>
 
 #include "forage/io/figures.hpp"
+#include "forage/sim/robot_step.hpp"
 #include "figures/grid_image.hpp"
 
 namespace forage::io {
 
 namespace {
+
+/// The most rays of a scan the viewer is given: a 720-ray scan every 0.5 s of a 600 s run is
+/// 1200 scans, 0.9 MB at 180 rays.
+constexpr std::size_t kViewerRays = 180;
 
 // The page. @TITLE@ is replaced by the HTML-escaped title, @DATA@ by the run as JSON.
 constexpr std::string_view kPage = R"html(<!DOCTYPE html>
@@ -31,6 +37,8 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
   #canvas { position: absolute; left: 0; top: 0; width: 100%; height: 100%; }
   #legend { position: absolute; top: 8px; right: 8px; padding: 6px 10px; font-size: 13px; line-height: 1.6;
             background: rgba(255, 255, 255, 0.88); border: 1px solid #ccc; border-radius: 4px; }
+  #legend div { cursor: pointer; }
+  #legend div.selected { font-weight: bold; }
   .swatch { display: inline-block; width: 18px; height: 4px; margin-right: 6px; vertical-align: middle; }
   #controls { display: flex; align-items: center; gap: 12px; padding: 8px 12px; border-top: 1px solid #ddd; }
   #time { flex: 1; }
@@ -73,6 +81,7 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
 
   let t = 0;
   let playing = false;
+  let selected = 0;  // the robot whose lidar scan is drawn (a click on its legend row)
   let lastFrame = null;
 
   slider.max = String(duration > 0 ? duration : data.dt);
@@ -94,6 +103,45 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
     const yaw = r.yaw[lo] + f * turn;
     return {x: r.x[lo] + f * (r.x[hi] - r.x[lo]), y: r.y[lo] + f * (r.y[hi] - r.y[lo]),
             yaw: Math.atan2(Math.sin(yaw), Math.cos(yaw)), k: lo};
+  }
+
+  // The latest scan of r cast at or before x, or null (none yet, or no lidar).
+  function scanAt(r, x) {
+    const s = r.scan;
+    if (!s || s.t.length === 0 || x < s.t[0]) return null;
+    let lo = 0, hi = s.t.length;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (s.t[mid] <= x) lo = mid; else hi = mid;
+    }
+    return {t: s.t[lo], x: s.x[lo], y: s.y[lo], yaw: s.yaw[lo], r: s.r[lo]};
+  }
+
+  // The rays of a scan that returned: [ray index in the file, x, y] in the world.
+  function scanHits(r, sc) {
+    const s = r.scan, out = [];
+    sc.r.forEach((range, i) => {
+      if (range <= 0) return;  // no return, or too near
+      const a = sc.yaw + s.a0 + s.da * i * s.step;
+      out.push([i * s.step, sc.x + range * Math.cos(a), sc.y + range * Math.sin(a)]);
+    });
+    return out;
+  }
+
+  function drawScan(v, r) {
+    const sc = scanAt(r, t);
+    if (sc === null) return;
+    const hits = scanHits(r, sc);
+    const ox = v.X(sc.x), oy = v.Y(sc.y);
+    ctx.strokeStyle = r.colour;
+    ctx.globalAlpha = 0.35;
+    ctx.lineWidth = 0.8 * v.dpr;
+    ctx.beginPath();
+    for (const [, x, y] of hits) { ctx.moveTo(ox, oy); ctx.lineTo(v.X(x), v.Y(y)); }
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = r.colour;
+    for (const [, x, y] of hits) ctx.fillRect(v.X(x) - 1.5 * v.dpr, v.Y(y) - 1.5 * v.dpr, 3 * v.dpr, 3 * v.dpr);
   }
 
   function statusAt(r, x) {
@@ -242,6 +290,7 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
       ctx.lineTo(v.X(s.x), v.Y(s.y));
       ctx.stroke();
     }
+    if (robots[selected]) drawScan(v, robots[selected]);
     for (const r of robots) {
       if (r.t.length === 0) continue;
       ctx.beginPath();
@@ -276,14 +325,22 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
     ctx.restore();
 
     readout.textContent = `t = ${t.toFixed(2)} s / ${duration.toFixed(2)} s`;
-    legend.replaceChildren(...robots.map((r) => {
+    legend.replaceChildren(...robots.map((r, i) => {
       const row = document.createElement("div");
+      if (i === selected) row.className = "selected";
+      row.addEventListener("click", () => select(i));
       const swatch = document.createElement("span");
       swatch.className = "swatch";
       swatch.style.background = r.colour;
       row.append(swatch, `${r.name}: ${statusAt(r, t)}`);
       return row;
     }));
+  }
+
+  function select(i) {
+    if (Number.isInteger(i) && i >= 0 && i < robots.length) selected = i;
+    draw();
+    return selected;
   }
 
   function resize() {
@@ -342,6 +399,13 @@ constexpr std::string_view kPage = R"html(<!DOCTYPE html>
     play,
     pause,
     playing: () => playing,
+    select,
+    selected: () => selected,
+    // The selected robot's scan as drawn now: when it was cast and where each return is.
+    scan: () => {
+      const r = robots[selected], sc = r ? scanAt(r, t) : null;
+      return sc === null ? null : {t: sc.t, hits: scanHits(r, sc)};
+    },
   };
   resize();
 })();
@@ -484,6 +548,46 @@ std::string run_json(const Scenario& scenario, const Trace& trace) {
     column("x", [](const Sample& s) { return s.pose.position.x; }, 4);
     column("y", [](const Sample& s) { return s.pose.position.y; }, 4);
     column("yaw", [](const Sample& s) { return s.pose.yaw; }, 4);
+    if (!r.scans.empty()) {
+      // Under the lidar, the recorded scans, each ray a `step`-th of the sensor's so a scan
+      // stays under kViewerRays numbers; a return to 2 decimals, 0 for none or too near.
+      const LaserScan geometry = lidar_geometry(scenario.sensor);
+      const std::size_t rays = r.scans.front().ranges.size();
+      const std::size_t step = std::max<std::size_t>(1, (rays + kViewerRays - 1) / kViewerRays);
+      j += ",\"scan\":{\"a0\":";
+      number(j, geometry.angle_min, 6);
+      j += ",\"da\":";
+      number(j, geometry.angle_increment, 8);
+      j += ",\"step\":" + std::to_string(step);
+      auto scan_column = [&](const char* key, auto&& value, int decimals) {
+        j += ",\"";
+        j += key;
+        j += "\":[";
+        for (std::size_t k = 0; k < r.scans.size(); ++k) {
+          if (k > 0) j += ',';
+          number(j, value(r.scans[k]), decimals);
+        }
+        j += ']';
+      };
+      scan_column("t", [](const ScanRecord& s) { return s.t; }, 6);
+      scan_column("x", [](const ScanRecord& s) { return s.pose.position.x; }, 4);
+      scan_column("y", [](const ScanRecord& s) { return s.pose.position.y; }, 4);
+      scan_column("yaw", [](const ScanRecord& s) { return s.pose.yaw; }, 4);
+      j += ",\"r\":[";
+      for (std::size_t k = 0; k < r.scans.size(); ++k) {
+        if (k > 0) j += ',';
+        j += '[';
+        const auto& ranges = r.scans[k].ranges;
+        for (std::size_t ray = 0; ray < ranges.size(); ray += step) {
+          if (ray > 0) j += ',';
+          const double v = ranges[ray];
+          if (std::isfinite(v)) number(j, v, 2);
+          else j += '0';
+        }
+        j += ']';
+      }
+      j += "]}";
+    }
     j += '}';
   }
   j += "],\"virtual\":[";
