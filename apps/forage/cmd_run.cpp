@@ -27,8 +27,8 @@ struct RunOptions {
   std::string scan;  ///< --scan ROBOT: the map shows its last scan
 };
 
-/// A scan kept every half second of the run: the viewer plays them and the map draws the last.
-/// A 720-ray scan is about 4 KB of scans.csv.
+/// A scan kept every half second of the run (up to ten robots): the viewer plays them and the map
+/// draws the last. A 720-ray scan is about 4 KB of scans.csv.
 constexpr double kScanPeriod = 0.5;  // [s]
 
 /// CPU time of this process [s], whatever else the machine is doing.
@@ -58,7 +58,10 @@ int run(const RunOptions& opt) {
   // An output directory that cannot be made or replaced is a usage error, found before the run.
   io::RunDirectory run_dir(out);
   const double cpu0 = cpu_seconds();
-  const auto scan_every = static_cast<std::size_t>(std::max(1.0, std::round(kScanPeriod / scenario.sim.dt)));
+  // A swarm keeps them less often, one period more each ten robots, so that scans.csv grows with
+  // the run's length and not with the swarm: at most 20 scans a second of the run in all.
+  const std::size_t tens = (scenario.robots.size() + 9) / 10;
+  const auto scan_every = tens * static_cast<std::size_t>(std::max(1.0, std::round(kScanPeriod / scenario.sim.dt)));
   Simulation sim(scenario, nullptr, {.scan_every = lidar ? scan_every : 0});
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);

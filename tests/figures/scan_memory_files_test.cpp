@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "figure_checks.hpp"
@@ -155,6 +156,30 @@ TEST(ScanFiles, ALidarRunKeepsItsScansAndTheMapShowsOne) {
   EXPECT_EQ(omni.status, 2);
   EXPECT_EQ(omni.out, "forage: --scan r1: the sensor is omni; a scan is the lidar's (--sensor)\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
+TEST(ScanFiles, ASwarmKeepsThemLessOften) {
+  // Eleven robots: a scan each second instead of each half, so scans.csv grows with the run, not
+  // with the swarm.
+  const auto dir = test::temp_dir("scan-swarm");
+  std::string yaml = "name: eleven\nbounds: [0, 0, 120, 40]\nsim: {max_time: 3.2}\n"
+                     "sensor: {model: lidar, rays: 8}\nrobots:\n";
+  for (int k = 0; k < 11; ++k) {
+    yaml += "  - {name: r" + std::to_string(k) + ", start: [" + std::to_string(5 + 10 * k) + ", 5], goal: [" +
+            std::to_string(5 + 10 * k) + ", 35]}\n";
+  }
+  {
+    std::ofstream f(dir / "eleven.yaml");
+    f << yaml;
+  }
+  const auto r = test::run_command(kForage + " run " + (dir / "eleven.yaml").string() + " --out " + (dir / "r").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const io::RunRecord run = io::read_run_directory(dir / "r");
+  for (const RobotTrace& robot : run.trace.robots) {
+    ASSERT_EQ(robot.scans.size(), 5u) << robot.name;  // t = 0, 1, 2, 3, and the last at 3.15
+    for (std::size_t k = 0; k + 1 < robot.scans.size(); ++k) EXPECT_NEAR(robot.scans[k].t, static_cast<double>(k), 1e-9);
+    EXPECT_NEAR(robot.scans.back().t, 3.15, 1e-9);
+  }
 }
 
 TEST(MemoryFiles, PlotMemoryDrawsWhatTheRobotBelieved) {
