@@ -42,6 +42,7 @@ struct BenchArgs {
   int threads = 0;
   std::string shard = "0/1";
   std::string out;
+  std::string sensor;
   bool quiet = false;
   std::vector<std::string> plugins;
 };
@@ -67,6 +68,7 @@ int bench(const BenchArgs& a) {
   options.shard = as_usage([&] { return io::parse_shard(a.shard); });
   options.threads = a.threads;
   options.out = a.out;
+  options.sensor = a.sensor;
   io::require_writable_directory(options.out);
   options.quiet = a.quiet;
   options.provenance = {.command = io::command_line(), .machine = io::machine_description()};
@@ -94,6 +96,7 @@ Action add_bench_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (default one per core)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only the combinations whose index is I mod K (default 0/1)");
   cmd->add_option("--out", a->out, "Output directory; an existing one is resumed")->required();
+  add_sensor_option(cmd, a->sensor);
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   add_plugin_option(cmd, a->plugins);
   return [cmd, a]() { return *cmd ? bench(*a) : -1; };

@@ -58,10 +58,17 @@ struct ScenarioOverrides {
   std::string planner;
   std::optional<std::uint64_t> seed;
   std::string share;                // "", on, off
+  std::string sensor;               // "", omni, lidar[KEY=VALUE,...] (io::parse_sensor_spec)
   std::vector<std::string> params;  // KEY=VALUE
   std::vector<std::string> plugins;  // loaded before the scenario is read
 };
-/// --planner, --seed, --param, --share, --plugin.
+/// `--sensor SPEC`: the sensor over the file's, as run, bench, agent and swarm all take it.
+inline void add_sensor_option(CLI::App* cmd, std::string& sensor) {
+  cmd->add_option("--sensor", sensor,
+                  "Sensor, overriding the file: omni, or lidar[KEY=VALUE,...] with keys fov, rays, range, "
+                  "range_min, noise, dropout (e.g. lidar[fov=4.71,rays=720,noise=0.01])");
+}
+/// --planner, --seed, --param, --share, --sensor, --plugin.
 void add_override_options(CLI::App* cmd, ScenarioOverrides& opt);
 /// Reads a scenario file into text, applies the overrides and validates it; bad input throws
 /// io::ScenarioError or UsageError.

@@ -36,3 +36,19 @@ def test_arrays_equal_the_clis_trajectory_csv(thesis, forage_cli, tmp_path, scen
         summary.pop(run_specific, None)
         mine.pop(run_specific, None)
     assert mine == summary
+
+
+def test_a_sensor_override_is_the_clis(thesis, forage_cli, tmp_path):
+    # --sensor and sensor= go through the same override: the same lidar run, and its provenance.
+    path = thesis / "s2-u-shape.yaml"
+    spec = "lidar[fov=4.71,rays=180,noise=0.02]"
+    out = tmp_path / "run"
+    done = forage_cli("run", path, "--sensor", spec, "--out", out)
+    assert done.returncode == 0, done.stderr
+    r = forage.run(path, sensor=spec)
+    assert r.trajectory_csv() == (out / "trajectory.csv").read_text()
+    assert r.trajectory_csv() != forage.run(path).trajectory_csv()
+    assert json.loads((out / "summary.json").read_text())["sensor"]["spec"] == spec
+    assert r.summary["sensor"]["spec"] == spec
+    with pytest.raises(forage.ScenarioError, match=r"^sensor fov: must be a finite number, got 'x'$"):
+        forage.run(path, sensor="lidar[fov=x]")

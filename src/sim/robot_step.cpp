@@ -11,12 +11,26 @@ namespace forage {
 
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 /// SplitMix64 (Steele, Lea & Flood 2014): decorrelates the per-robot seeds of one scenario seed.
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t index) {
   std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (index + 1);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
+}
+
+/// A stream of its own for each robot's lidar (noise and dropouts), apart from its planner's:
+/// mixed with this constant, omni runs, which draw nothing, keep every byte they had.
+constexpr std::uint64_t kSensorStream = 0x6c69646172ULL;  // "lidar"
+
+/// A standard normal deviate (Box-Muller), from the run's own generator: the same seed gives the
+/// same noise with any library.
+double gaussian(Rng& rng) {
+  const double u1 = 1.0 - rng.uniform();  // (0, 1]: log() stays finite
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 }  // namespace
@@ -59,6 +73,9 @@ RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i, bool with_p
   a.goal = scenario.goal_of(i);
   a.state.pose = {scenario.robots[i].start, wrap_angle(scenario.yaw_of(i))};
   if (!with_planner) return a;
+  // The planner's and the sensor's streams are seeded alike wherever the robot runs (Simulation
+  // or its DDS agent), so both see the same noise.
+  a.sensor_rng = Rng(mix_seed(scenario.sim.seed ^ kSensorStream, i));
   const PlannerContext context{.robot_index = static_cast<std::uint32_t>(i),
                                .scale = scale_of(scenario),
                                .seed = mix_seed(scenario.sim.seed, i),
@@ -159,12 +176,95 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
   }
 }
 
+LaserScan lidar_geometry(const SensorParams& s) {
+  constexpr double kTwoPi = 6.283185307179586;
+  // All round, the last ray stops an increment short of the first; otherwise both edges of the
+  // field of view are rays (LaserScan's angle_max = angle_min + (n - 1) angle_increment).
+  const bool all_round = s.fov >= kTwoPi - 1e-9;
+  const double increment = s.rays < 2 ? 0.0 : s.fov / (all_round ? s.rays : s.rays - 1);
+  return {.angle_min = s.rays < 2 ? 0.0 : -0.5 * s.fov,
+          .angle_increment = increment,
+          .range_min = s.range_min,
+          .range_max = s.range,
+          .noise = s.noise};
+}
+
+LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world, const RobotBodies& bodies,
+               double t, std::vector<SensedObstacle>& out) {
+  const SensorParams& s = scenario.sensor;
+  const Vec2 p = a.state.pose.position;
+  const Aabb& b = world.bounds();
+  const LaserScan laser = lidar_geometry(s);
+  a.scan_pose = a.state.pose;
+  const auto rays = static_cast<std::size_t>(s.rays);
+  a.ranges.assign(rays, 0.0);
+  a.hit_points.clear();
+  a.hit_discs.clear();
+  out.clear();
+  for (std::size_t k = 0; k < rays; ++k) {
+    const Vec2 u = from_angle(a.state.pose.yaw + laser.angle(k));
+    const RayHit hit = world.ray_cast(p, u, s.range, t);
+    double d = hit.distance;
+    SensedObstacle met{.kind = SensedKind::Obstacle, .id = hit.index};
+    if (std::isfinite(d)) met.velocity = world.obstacles()[hit.index].velocity;
+    // The arena's edges are walls too: the ray leaves the bounds where it meets one.
+    const double exits[4] = {u.y < 0.0 ? (b.min.y - p.y) / u.y : kInfinity, u.x > 0.0 ? (b.max.x - p.x) / u.x : kInfinity,
+                             u.y > 0.0 ? (b.max.y - p.y) / u.y : kInfinity, u.x < 0.0 ? (b.min.x - p.x) / u.x : kInfinity};
+    for (std::uint32_t e = 0; e < 4; ++e) {
+      if (exits[e] < d && exits[e] <= s.range) {
+        d = std::max(exits[e], 0.0);
+        met = {.kind = SensedKind::Boundary, .id = e};
+      }
+    }
+    bodies.index.walk_ray(p, u, std::min(d, s.range), [&](std::uint32_t m) {
+      const std::uint32_t j = bodies.running[m];
+      if (j == i) return d;
+      const Circle& c = std::get<Circle>(bodies.discs[j]);
+      const double hit_at = ray_capsule(p, u, {c.center, c.center, c.radius});
+      if (hit_at < d && hit_at <= s.range) {
+        d = hit_at;
+        met = {.kind = SensedKind::Robot, .id = j, .velocity = bodies.velocities[j]};
+      }
+      return d;
+    });
+    // The draws do not depend on what the ray met, so a robot's noise stream is fixed by the
+    // seed and the tick alone.
+    const bool dropped = s.dropout > 0.0 && a.sensor_rng.uniform() < s.dropout;
+    const double noise = s.noise > 0.0 ? s.noise * gaussian(a.sensor_rng) : 0.0;
+    double range = kInfinity;
+    if (std::isfinite(d) && !dropped) {
+      range = d + noise;
+      if (range > s.range) range = kInfinity;
+      else if (range < s.range_min) range = -kInfinity;
+    }
+    a.ranges[k] = range;
+    if (!std::isfinite(range)) continue;
+    if (met.kind != SensedKind::Robot) met.id = static_cast<std::uint32_t>(k);
+    const Vec2 point = p + u * range;
+    met.surface = {point, range};
+    a.hit_points.push_back(point);
+    a.hit_discs.push_back(Circle{point, 0.0});
+    out.push_back(met);
+  }
+  // The discs are all in place now: point at them.
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].shape = &a.hit_discs[k];
+  LaserScan done = laser;
+  done.ranges = a.ranges;
+  return done;
+}
+
 void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world,
           const std::array<Shape, 4>& boundary, const RobotBodies& bodies, const VirtualObstacleBoard& board, double t) {
   thread_local std::vector<SensedObstacle> sensed;
   thread_local std::vector<VirtualObstacle> virtual_obstacles;
-  sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, a.neighbours,
-        a.robot_neighbours, sensed);
+  const bool lidar = scenario.sensor.model == SensorModel::Lidar;
+  LaserScan laser;
+  if (lidar) {
+    laser = scan(a, i, scenario, world, bodies, t, sensed);
+  } else {
+    sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, a.neighbours,
+          a.robot_neighbours, sensed);
+  }
   board.query(i, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
   const Observation obs{.t = t,
                         .pose = a.state.pose,
@@ -174,6 +274,8 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
                         .robot_radius = scenario.robot.radius,
                         .sensor_range = scenario.sensor.range,
                         .obstacles = sensed,
+                        .scan = laser,
+                        .hit_points = a.hit_points,
                         .virtual_obstacles = virtual_obstacles,
                         .shared_map = board.map_known_by(i)};
   PlanStep step = a.planner->step(obs);
@@ -186,8 +288,12 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
                                 : track(a.state, step.target, step.max_speed, scenario.robot,
                                         TrackingParams::for_robot(scenario.robot));
   double clearance = scenario.sensor.range;
-  for (const SensedObstacle& o : sensed) {
-    if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);
+  if (lidar) {
+    clearance = world.clearance(a.state.pose.position, clearance, t);  // the truth, not the scan
+  } else {
+    for (const SensedObstacle& o : sensed) {
+      if (o.kind == SensedKind::Obstacle) clearance = std::min(clearance, o.surface.distance);
+    }
   }
   a.clearance_at_t = clearance - scenario.robot.radius;
 }

@@ -102,30 +102,52 @@ TEST(RunsCsv, RowsRoundTripAndQuoteOnlyWhenNeeded) {
   r.optimal_length.reset();
   r.params_hash = "00ff00ff00ff00ff";
   const std::string line = format_row(r);
-  EXPECT_EQ(line, "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,,00ff00ff00ff00ff\n");
+  EXPECT_EQ(line,
+            "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,0.250000,,00ff00ff00ff00ff,omni\n");
   const RunsFile f = parse_runs_csv(std::string(kRunsHeader) + "\n" + line, "runs.csv");
   ASSERT_EQ(f.rows.size(), 1u);
   EXPECT_FALSE(f.torn);
   EXPECT_EQ(format_row(f.rows[0]), line);
   EXPECT_FALSE(f.rows[0].optimal_length);
-  EXPECT_EQ(row_result(f.rows[0]), "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,");
-  // A MovingAI task's own optimal length is the last column, and part of the result.
+  EXPECT_EQ(row_result(f.rows[0]), "\"odd, \"\"name\"\"\",apf,3,r1,stuck,12.500000,25.000000,,,,,0,0,0.000000,200,,omni");
+  // A MovingAI task's own optimal length, then the hash and the sensor, end the row; the length
+  // and the sensor are part of the result.
   r.scen_optimal_length = 31.3137085;
-  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 36), "0.250000,31.313709,00ff00ff00ff00ff\n");
+  EXPECT_EQ(format_row(r).substr(format_row(r).size() - 41), "0.250000,31.313709,00ff00ff00ff00ff,omni\n");
   EXPECT_NE(row_result(r), row_result(f.rows[0]));
+  BenchRow lidar = f.rows[0];
+  lidar.sensor = "lidar[fov=4.71,rays=720]";
+  EXPECT_NE(row_result(lidar), row_result(f.rows[0]));
+  EXPECT_EQ(run_label(lidar), "apf @lidar[fov=4.71,rays=720]");
+  EXPECT_EQ(parse_runs_csv(std::string(kRunsHeader) + "\n" + format_row(lidar), "runs.csv").rows[0].sensor,
+            "lidar[fov=4.71,rays=720]");
   // A runs.csv written before time_ratio, score and that column still reads, those blank.
   const std::string old = "s,apf,1,r1,stuck,1.000000,1.000000,,,0,0,0.000000,1,0.100000\n";
   const RunsFile v1 = parse_runs_csv(std::string(kRunsHeaderV1) + "\n" + old, "runs.csv");
   ASSERT_EQ(v1.rows.size(), 1u);
   EXPECT_TRUE(v1.old_header);
   EXPECT_FALSE(v1.rows[0].scen_optimal_length);
-  // One written before params_hash reads too, the hash blank; its result is the same row's.
-  std::string v2_line = line.substr(0, line.rfind(','));
+  EXPECT_EQ(v1.rows[0].sensor, "omni");
+  // One written before the sensor column (18 columns) reads as omni, the hash kept; its result
+  // is the same row's.
+  const std::string v3_line = line.substr(0, line.rfind(','));
+  const RunsFile v3 = parse_runs_csv(std::string(kRunsHeaderV3) + "\n" + v3_line + "\n", "runs.csv");
+  ASSERT_EQ(v3.rows.size(), 1u);
+  EXPECT_TRUE(v3.old_header);
+  EXPECT_EQ(v3.rows[0].params_hash, "00ff00ff00ff00ff");
+  EXPECT_EQ(v3.rows[0].sensor, "omni");
+  EXPECT_EQ(row_result(v3.rows[0]), row_result(f.rows[0]));
+  // One written before params_hash (17) reads too, the hash blank and the sensor omni.
+  const std::string v2_line = v3_line.substr(0, v3_line.rfind(','));
   const RunsFile v2 = parse_runs_csv(std::string(kRunsHeaderV2) + "\n" + v2_line + "\n", "runs.csv");
   ASSERT_EQ(v2.rows.size(), 1u);
   EXPECT_TRUE(v2.old_header);
   EXPECT_EQ(v2.rows[0].params_hash, "");
+  EXPECT_EQ(v2.rows[0].sensor, "omni");
   EXPECT_EQ(row_result(v2.rows[0]), row_result(f.rows[0]));
+  // Each layout wants its own count of fields.
+  EXPECT_THROW(parse_runs_csv(std::string(kRunsHeader) + "\n" + v3_line + "\n", "runs.csv"), ScenarioError);
+  EXPECT_THROW(parse_runs_csv(std::string(kRunsHeaderV3) + "\n" + line, "runs.csv"), ScenarioError);
 }
 
 TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
@@ -141,7 +163,7 @@ TEST(RunsCsv, ATornLastLineIsLeftOutAndReported) {
   EXPECT_TRUE(parse_runs_csv(header.substr(0, 10), "runs.csv").torn);
   EXPECT_THROW(parse_runs_csv("a,b\n", "runs.csv"), ScenarioError);
   try {
-    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,,\n", "out/runs.csv");
+    parse_runs_csv(header + a + "s,apf,x,r1,stuck,1,1,,,,,0,0,0,1,0,,,omni\n", "out/runs.csv");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "out/runs.csv:3: seed: not a non-negative integer: 'x'");

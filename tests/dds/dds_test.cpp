@@ -155,6 +155,23 @@ TEST(DdsSwarm, LockstepWithLatencyEqualsTheInProcessRunWithIt) {
   EXPECT_NE(test::slurp(dir / "dds" / "trajectory.csv"), in_process_trajectory(dir));
 }
 
+TEST(DdsSwarm, LockstepUnderTheLidarEqualsTheInProcessRun) {
+  // Each agent casts its scan in its own copy of the world, against the others' bodies as the
+  // bus tells them, with noise and dropouts from its own stream: the run in one process again.
+  use_loopback_config();
+  const auto dir = test::temp_dir("dds-lidar");
+  const std::string sensor = "lidar[fov=4.71,rays=180,noise=0.02,dropout=0.05]";
+  Process swarm(swarm_args(dir / "dds", domain_for(5), {"--processes", "--sensor", sensor}));
+  ASSERT_EQ(swarm.wait(180s), 0);
+  const auto r = test::run_command(std::string(FORAGE_BINARY) + " run " + kTrio + " --sensor '" + sensor + "' --out " +
+                                   (dir / "in-lidar").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(test::slurp(dir / "dds" / "trajectory.csv"), test::slurp(dir / "in-lidar" / "trajectory.csv"));
+  // Not the omni run: the sensor reached the agents.
+  EXPECT_NE(test::slurp(dir / "dds" / "trajectory.csv"), in_process_trajectory(dir));
+  EXPECT_NE(test::slurp(dir / "dds" / "summary.json").find("\"spec\": \"" + sensor + "\""), std::string::npos);
+}
+
 TEST(DdsSwarm, RealtimeRobotsReachTheirGoals) {
   use_loopback_config();
   const auto dir = test::temp_dir("dds-realtime");

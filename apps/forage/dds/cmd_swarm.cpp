@@ -101,6 +101,7 @@ std::vector<std::string> agent_args(const DdsCliOptions& o, const std::string& n
   if (!o.overrides.planner.empty()) a.insert(a.end(), {"--planner", o.overrides.planner});
   if (o.overrides.seed) a.insert(a.end(), {"--seed", std::to_string(*o.overrides.seed)});
   if (!o.overrides.share.empty()) a.insert(a.end(), {"--share", o.overrides.share});
+  if (!o.overrides.sensor.empty()) a.insert(a.end(), {"--sensor", o.overrides.sensor});
   for (const std::string& p : o.overrides.params) a.insert(a.end(), {"--param", p});
   if (o.latency) a.insert(a.end(), {"--latency", fmt::format("{}", *o.latency)});
   return a;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "forage/planning/planner.hpp"
+#include "forage/planning/rng.hpp"
 #include "forage/robot/diff_drive.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/swarm/board.hpp"
@@ -89,6 +90,13 @@ struct RobotAgent {
   std::vector<MapCell> mapped;
   bool local_minimum = false;
   double clearance_at_t = 0.0;  ///< to true obstacles, within the sensor range, less the radius [m]
+  // The lidar's generator (noise and dropouts) and its last scan, what the planner was given:
+  // the ranges, the world-frame point of each finite return, and a point disc at each.
+  Rng sensor_rng;
+  std::vector<double> ranges;
+  std::vector<Vec2> hit_points;
+  std::vector<Shape> hit_discs;
+  Pose scan_pose;  ///< where the last scan was cast from
   // Phase-2 results.
   bool moved = false;
   bool collided = false;
@@ -146,7 +154,18 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
            Vec2 p, double range, double t, NeighbourList& neighbours, RobotNeighbourList& robots,
            std::vector<SensedObstacle>& out);
 
-/// Phase 1 for robot i at t: sense, query the board, step the planner, track the target.
+/// The geometry of a lidar's scan (scenario.sensor, a lidar), ranges empty: its first ray and
+/// the increment, centred on the heading, and its range limits.
+LaserScan lidar_geometry(const SensorParams& sensor);
+
+/// The lidar's scan by robot a (index i) at t (scenario.sensor, a lidar): rays against the
+/// world's obstacles, the arena's edges and the other robots' bodies, with noise and dropouts
+/// drawn from a.sensor_rng. a.ranges, a.hit_points and a.hit_discs get the scan; out gets one
+/// point obstacle per finite return, pointing into a.hit_discs.
+LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world, const RobotBodies& bodies,
+               double t, std::vector<SensedObstacle>& out);
+
+/// Phase 1 for robot i at t: sense (omni, or the lidar's scan), query the board, step the planner, track the target.
 void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world,
           const std::array<Shape, 4>& boundary, const RobotBodies& bodies, const VirtualObstacleBoard& board, double t);
 

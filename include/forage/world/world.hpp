@@ -23,6 +23,12 @@ struct ObstacleHit {
   SurfacePoint surface;     ///< closest point at the query time, and signed distance to it
 };
 
+/// What a ray met first.
+struct RayHit {
+  double distance = 0.0;    ///< along the ray [m]; +inf: nothing within the range
+  std::uint32_t index = 0;  ///< index into World::obstacles(), when distance is finite
+};
+
 class World {
  public:
   World() = default;
@@ -51,6 +57,10 @@ class World {
   /// whose reach covers p's range; the same hits, in the same order.
   void query_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics,
                    std::vector<ObstacleHit>& out) const;
+  /// The first obstacle the ray p + s u (u a unit vector) meets at time t, s in [0, range]:
+  /// static obstacles through the grid's cells along the ray, moving ones one by one. Its cost
+  /// is the cells crossed up to the hit and the obstacles in them.
+  RayHit ray_cast(Vec2 p, Vec2 u, double range, double t) const;
 
   /// The smallest signed distance from p to any obstacle at time t, looking no further than
   /// range; returns range when nothing is closer.

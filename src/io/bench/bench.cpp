@@ -40,7 +40,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Key = std::tuple<std::string, std::string, std::uint64_t>;
 
-Key key_of(const BenchRow& r) { return {r.scenario, r.planner, r.seed}; }
+Key key_of(const BenchRow& r) { return {r.scenario, run_label(r), r.seed}; }
 
 /// CPU time of the calling thread [s]: one run's cost, whatever the other workers do.
 double thread_cpu_seconds() {
@@ -184,6 +184,7 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
   std::map<std::string, std::filesystem::path> names;
   for (const auto& file : options.scenarios) {
     Scenario s = load_scenario(file);
+    if (!options.sensor.empty()) s.sensor = parse_sensor_spec(options.sensor, s.sensor);
     if (auto [it, fresh] = names.emplace(s.name, file); !fresh) {
       throw ScenarioError(file.string(), "name", 0, 0,
                           "scenario name '" + s.name + "' is also the name of " + it->second.string() +
@@ -196,11 +197,12 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
       try {
         validate(t);
       } catch (const InputError& e) {
-        // A variant's own key is the flag's fault, not the file's.
+        // A variant's own key is the flag's fault, not the file's; so is a --sensor key.
         std::string where = e.field() == "planner.name" ? "--planners" : e.field();
         for (const auto& kv : v.params) {
           if (e.field() == "planner." + kv.first) where = "--planners " + planner;
         }
+        if (!options.sensor.empty() && where.starts_with("sensor.")) where = "--sensor " + where.substr(7);
         throw ScenarioError(file.string(), where, 0, 0, e.what());
       }
     }
@@ -208,6 +210,16 @@ std::vector<LoadedScenario> load_all(const BenchOptions& options) {
   }
   for (const ScenSource& source : options.scen) {
     for (ScenScenario& t : scen_scenarios(source)) {
+      // A MovingAI task's sensor is made for its cell size; --sensor changes it as for a file.
+      if (!options.sensor.empty()) {
+        t.scenario.sensor = parse_sensor_spec(options.sensor, t.scenario.sensor);
+        try {
+          validate(t.scenario);
+        } catch (const InputError& e) {
+          const std::string where = e.field().starts_with("sensor.") ? "--sensor " + e.field().substr(7) : e.field();
+          throw ScenarioError(source.file.string(), where, 0, 0, e.what());
+        }
+      }
       if (auto [it, fresh] = names.emplace(t.scenario.name, source.file); !fresh) {
         throw ScenarioError(source.file.string(), "name", 0, 0,
                             "scenario name '" + t.scenario.name + "' is also the name of " + it->second.string() +
@@ -251,7 +263,8 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
                  .steps = trace.robots[i].steps,
                  .cpu_seconds = cpu,
                  .scen_optimal_length = i < scen_optimal.size() ? scen_optimal[i] : std::nullopt,
-                 .params_hash = hash};
+                 .params_hash = hash,
+                 .sensor = sensor_spec(s.sensor)};
     if (optimal[i] && *optimal[i] > 0.0) {
       // BARN's optimal time and score (the challenge's run.py, 2022-2023 rule).
       const double t_opt = *optimal[i] / s.robot.max_wheel_speed;
@@ -402,7 +415,9 @@ BenchSummary run_bench(const BenchOptions& options) {
   const std::vector<BenchJob> all = bench_jobs(scenarios.size(), options.planners.size(), options.seeds, options.shard);
   std::vector<BenchJob> pending;
   for (const BenchJob& j : all) {
-    if (!recorded.count({scenarios[j.scenario].scenario.name, options.planners[j.planner], j.seed})) {
+    const Scenario& sc = scenarios[j.scenario].scenario;
+    if (!recorded.count(key_of({.scenario = sc.name, .planner = options.planners[j.planner], .seed = j.seed,
+                                .sensor = sensor_spec(sc.sensor)}))) {
       pending.push_back(j);
     }
   }
