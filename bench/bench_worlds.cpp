@@ -28,7 +28,7 @@ std::vector<Obstacle> random_discs(std::size_t n, double side, std::uint64_t see
   return out;
 }
 
-Scenario swarm_scenario(std::size_t robots, std::size_t discs, double side, std::uint64_t seed) {
+Scenario swarm_scenario(std::size_t robots, std::size_t discs, double side, std::uint64_t seed, double memory) {
   Scenario s;
   s.name = "swarm-bench";
   s.bounds = {{0.0, 0.0}, {side, side}};
@@ -36,12 +36,11 @@ Scenario swarm_scenario(std::size_t robots, std::size_t discs, double side, std:
   // The goal's Gaussian has a scale: its pull peaks at D = 1/sqrt(2 w_goal), 100 m with the
   // defaults, and vanishes beyond a few times that. Goals here are 300-1000 m away, so the
   // Gaussian is widened to peak at 500 m, and deepened to pull as hard at its peak as the
-  // default does at its own (h_goal * sqrt(w_goal) kept). memory 0: the thesis's method, whose
-  // cost per tick is what this benchmark has tracked; a memory map and its field over a 1 km
-  // arena (4 million cells at 0.5 m) are measured apart (BM_MemoryField in planning_bench).
+  // default does at its own (h_goal * sqrt(w_goal) kept). memory 0 by default: the thesis's
+  // method, whose cost per tick BM_Swarm has tracked; BM_SwarmMemory runs memory 1.
   s.planner = PlannerConfig{.name = "swbfo",
-                            .params = {{"bacteria", 100}, {"w_goal", 2e-6}, {"h_goal", 50.0}, {"memory", 0.0}}};
-  s.sim.max_time = 1e5;
+                            .params = {{"bacteria", 100}, {"w_goal", 2e-6}, {"h_goal", 50.0}, {"memory", memory}}};
+  s.sim.max_time = 4e4;  // within validate()'s 10^6 ticks at dt 0.05, far beyond any benchmark run
   const World world = make_world(s);
   std::mt19937_64 rng(seed + 1);
   // Starts already taken, by 4 m cell, so that each new one is checked against its neighbours only.

@@ -36,6 +36,28 @@ BENCHMARK(BM_Swarm)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// BM_Swarm with swbfo's default, memory 1: every robot maps what it senses, takes in what the
+// swarm maps, and descends its distance-to-goal field (docs/algorithms/swbfo.md, "Memory").
+// Same world, robots, goals and tick as BM_Swarm/N/5000. bytes_per_robot: what the planners
+// hold (map tiles and fields, a shared field counted once per holder), averaged, after the run.
+// BM_Swarm/1000/5000 runs beside it so that the ratio is measured under the same load.
+void BM_SwarmMemory(benchmark::State& state) {
+  const auto robots = static_cast<std::size_t>(state.range(0));
+  const auto executor = io::make_parallel_executor(0);
+  Simulation sim(bench::swarm_scenario(robots, 5000, 1000.0, 5, 1.0), nullptr,
+                 {.executor = executor.get(), .record_every = 0});
+  for (int k = 0; k < 20; ++k) sim.step();
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    sim.step();
+    steps += robots;
+  }
+  state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["robots"] = static_cast<double>(robots);
+  state.counters["bytes_per_robot"] = static_cast<double>(sim.planner_memory_bytes()) / static_cast<double>(robots);
+}
+BENCHMARK(BM_SwarmMemory)->Arg(1000)->Arg(10000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The same at constant density: the world's side grows with sqrt(robots), so that each robot
 // senses as many robots and discs whatever the swarm size. Scaling here is the implementation's;
 // in BM_Swarm more robots in the same square also means more robots to sense and avoid.

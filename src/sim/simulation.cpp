@@ -43,6 +43,12 @@ Simulation::~Simulation() = default;
 
 bool Simulation::done() const { return bodies_.running.empty(); }
 
+std::size_t Simulation::planner_memory_bytes() const {
+  std::size_t bytes = 0;
+  for (const RobotAgent& a : agents_) bytes += a.planner ? a.planner->memory_bytes() : 0;
+  return bytes;
+}
+
 void Simulation::rebuild_robot_index() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     bodies_.in_world[i] = agents_[i].status == RobotStatus::Running ? 1 : 0;

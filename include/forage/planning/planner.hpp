@@ -48,6 +48,8 @@ class LocalPlanner {
   virtual ~LocalPlanner() = default;
   virtual std::string_view name() const = 0;
   virtual PlanStep step(const Observation& obs) = 0;
+  /// The bytes the planner holds beyond its own object (maps, fields), for the benchmarks.
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 }  // namespace forage

@@ -49,6 +49,8 @@ class Simulation {
   const Trace& trace() const { return trace_; }
   const World& world() const { return world_; }
   const Scenario& scenario() const { return scenario_; }
+  /// The bytes every robot's planner holds (LocalPlanner::memory_bytes), summed.
+  std::size_t planner_memory_bytes() const;
 
  private:
   void rebuild_robot_index();
