@@ -29,15 +29,32 @@ Vec2 MemoryMap::center(std::int32_t ix, std::int32_t iy) const {
 
 namespace {
 
+/// The length in cells of the shortest 8-connected way between two cells over free ground.
+double octile_distance(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
+  const double dx = std::abs(ax - bx), dy = std::abs(ay - by);
+  return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
+}
+
 std::int64_t tile_key(std::int32_t tx, std::int32_t ty) { return (static_cast<std::int64_t>(tx) << 32) | static_cast<std::uint32_t>(ty); }
 
 }  // namespace
 
 std::uint8_t MemoryMap::flags(std::int32_t ix, std::int32_t iy) const {
   if (!inside(ix, iy)) return kMapSolid | kMapTight | kMapRoomy;  // beyond the arena's edges
+  const std::uint8_t shared = overlay_ ? static_cast<std::uint8_t>(overlay_->flags(ix, iy) & overlay_mask_) : 0;
   const auto it = tiles_.find(tile_key(ix / kTile, iy / kTile));
-  if (it == tiles_.end()) return 0;
-  return it->second[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+  if (it == tiles_.end()) return shared;
+  return shared | it->second[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+}
+
+void MemoryMap::forget_beyond(std::int32_t ix, std::int32_t iy, std::int32_t reach) {
+  std::erase_if(tiles_, [&](const auto& entry) {
+    const auto tx = static_cast<std::int32_t>(entry.first >> 32);
+    const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(entry.first & 0xffffffff));
+    const std::int32_t dx = std::max({0, tx * kTile - ix, ix - (tx * kTile + kTile - 1)});
+    const std::int32_t dy = std::max({0, ty * kTile - iy, iy - (ty * kTile + kTile - 1)});
+    return dx > reach || dy > reach;
+  });
 }
 
 bool MemoryMap::add(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::vector<MapCell>* fresh) {
@@ -53,6 +70,14 @@ bool MemoryMap::add(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::v
   max_y_ = std::max(max_y_, iy);
   if (fresh != nullptr) fresh->push_back({.ix = ix, .iy = iy, .flags = cell});
   return true;
+}
+
+std::size_t MemoryMap::memory_bytes() const {
+  // A node of either table: the value, the hash and the next pointer.
+  constexpr std::size_t kNode = 2 * sizeof(void*);
+  return tiles_.size() * (sizeof(Tile) + sizeof(std::int64_t) + kNode + kTile * kTile) +
+         tiles_.bucket_count() * sizeof(void*) + complete_.size() * (sizeof(std::uint64_t) + kNode) +
+         complete_.bucket_count() * sizeof(void*);
 }
 
 void MemoryMap::clear_closed() {
@@ -78,17 +103,21 @@ std::vector<MapCell> MemoryMap::cells() const {
 void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h,
                            std::vector<std::uint8_t>& out) const {
   out.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  static_assert(MapLayer::kTile == kTile);
   // Tile by tile: one hash lookup per tile, not per cell.
   for (std::int32_t ty = y0 / kTile; ty <= (y0 + h - 1) / kTile; ++ty) {
     for (std::int32_t tx = x0 / kTile; tx <= (x0 + w - 1) / kTile; ++tx) {
       const auto it = tiles_.find(tile_key(tx, ty));
-      if (it == tiles_.end()) continue;
+      const MapLayer::Tile* shared = overlay_ ? overlay_->tile(tx, ty) : nullptr;
+      if (it == tiles_.end() && shared == nullptr) continue;
       const std::int32_t ya = std::max(y0, ty * kTile), yb = std::min(y0 + h, (ty + 1) * kTile);
       const std::int32_t xa = std::max(x0, tx * kTile), xb = std::min(x0 + w, (tx + 1) * kTile);
       for (std::int32_t y = ya; y < yb; ++y) {
         for (std::int32_t x = xa; x < xb; ++x) {
-          out[static_cast<std::size_t>((y - y0) * w + (x - x0))] =
-              it->second[static_cast<std::size_t>((y % kTile) * kTile + x % kTile)];
+          const auto k = static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
+          std::uint8_t f = it == tiles_.end() ? 0 : it->second[k];
+          if (shared != nullptr) f = static_cast<std::uint8_t>(f | (shared->cells[k] & overlay_mask_));
+          out[static_cast<std::size_t>((y - y0) * w + (x - x0))] = f;
         }
       }
     }
@@ -99,8 +128,8 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
   // Only the part within the box of flagged cells can meet one: clip [a, b] to it (Liang and
   // Barsky), so that a far goal costs the known ground, not the way to it (issue 11.3).
   if (empty()) return true;
-  const double lo[2] = {bounds_.min.x + (min_x_ - 1) * resolution_, bounds_.min.y + (min_y_ - 1) * resolution_};
-  const double hi[2] = {bounds_.min.x + (max_x_ + 2) * resolution_, bounds_.min.y + (max_y_ + 2) * resolution_};
+  const double lo[2] = {bounds_.min.x + (min_x() - 1) * resolution_, bounds_.min.y + (min_y() - 1) * resolution_};
+  const double hi[2] = {bounds_.min.x + (max_x() + 2) * resolution_, bounds_.min.y + (max_y() + 2) * resolution_};
   const double from[2] = {a.x, a.y};
   const double delta[2] = {b.x - a.x, b.y - a.y};
   double t0 = 0.0, t1 = 1.0;
@@ -126,17 +155,20 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
   // Consecutive samples mostly share a tile: look each tile up once.
   std::int64_t cached_key = -1;
   const Tile* cached = nullptr;
+  const MapLayer::Tile* cached_shared = nullptr;
+  const auto shared_forbidden = static_cast<std::uint8_t>(forbidden & overlay_mask_);
   for (int k = k0; k <= k1; ++k) {
     const auto [ix, iy] = cell_of(a + (b - a) * (static_cast<double>(k) / n));
     const std::int64_t key = tile_key(ix / kTile, iy / kTile);
     if (key != cached_key) {
       const auto it = tiles_.find(key);
       cached = it == tiles_.end() ? nullptr : &it->second;
+      cached_shared = overlay_ ? overlay_->tile(ix / kTile, iy / kTile) : nullptr;
       cached_key = key;
     }
-    if (cached != nullptr && ((*cached)[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)] & forbidden)) {
-      return false;
-    }
+    const auto c = static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile);
+    if (cached != nullptr && ((*cached)[c] & forbidden)) return false;
+    if (cached_shared != nullptr && (cached_shared->cells[c] & shared_forbidden)) return false;
   }
   return true;
 }
@@ -229,113 +261,268 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   w_ = std::min(map.width() - 1, hi_x + kBorder) - x0_ + 1;
   h_ = std::min(map.height() - 1, hi_y + kBorder) - y0_ + 1;
   // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
-  // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
-  // hold their straight distance to the goal, the least any way beyond could cost.
+  // arena and however far the goal (issue 11.3). With a finite window, at most the window's
+  // width round the robot (issue 14.4): the field covers the robot's surroundings, not the way
+  // to a goal far off, and grows only where that holds no way (the caller doubles the window).
+  // A side cut off is then a source whose cells hold their octile distance to the goal's cell:
+  // the exact grid distance over free ground of cost 1, so the least any way beyond could cost.
   const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
-  auto cut = [](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
-    if (size <= kMaxSide) return;
-    lo = std::clamp(robot_cell - kMaxSide / 2, lo, lo + size - kMaxSide);
-    size = kMaxSide;
+  max_side_ = kMaxSide;
+  if (std::isfinite(window)) {
+    const double cells = 2.0 * (std::ceil(window / map.resolution()) + kBorder) + 1.0;
+    max_side_ = static_cast<std::int32_t>(std::min(cells, static_cast<double>(kMaxSide)));
+  }
+  auto cut = [this](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
+    if (size <= max_side_) return;
+    lo = std::clamp(robot_cell - max_side_ / 2, lo, lo + size - max_side_);
+    size = max_side_;
   };
   cut(rx, x0_, w_);
   cut(ry, y0_, h_);
   cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
   const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
+  gx_ = gx;
+  gy_ = gy;
+  rule_ = rule;
+  vo_cost_ = vo_cost;
+  roomy_cost_ = roomy_cost;
+  tight_cost_ = tight_cost;
+  unknown_cost_ = unknown_cost;
+  load_flags(map, vos, flags_);
+  load_costs();
   value_.assign(n, kInfinity);
 
-  // Cost per metre of entering each cell; infinite where the rule forbids it.
-  thread_local std::vector<double> cost;
-  cost.assign(n, 1.0);
-  const std::uint8_t forbidden = rule == FieldRule::Solid    ? kMapSolid
-                                 : rule == FieldRule::Explore ? (kMapSolid | kMapClosed)
-                                                              : (kMapSolid | kMapTight | kMapClosed);
-  thread_local std::vector<std::uint8_t> flags;
-  map.copy_flags(x0_, y0_, w_, h_, flags);
-  for (std::int32_t y = 0; y < h_; ++y) {
+  // Dijkstra from the goal cell, which is a source whatever it holds (the goal is in free space;
+  // its cell may still touch an obstacle's margin); or from the sides cut off.
+  thread_local std::vector<Item> heap;
+  heap.clear();
+  auto source = [&](std::int32_t x, std::int32_t y) {
+    const auto k = static_cast<std::uint32_t>(y * w_ + x);
+    const double s = seed(x, y);
+    if (s < value_[k]) {
+      value_[k] = s;
+      push(heap, {s, k});
+    }
+  };
+  if (goal_inside()) {
+    source(gx_ - x0_, gy_ - y0_);
+  } else {
+    for (std::int32_t y = 0; y < h_; ++y) {
+      source(0, y);
+      source(w_ - 1, y);
+    }
     for (std::int32_t x = 0; x < w_; ++x) {
-      const std::uint8_t f = flags[static_cast<std::size_t>(y * w_ + x)];
-      double& c = cost[static_cast<std::size_t>(y * w_ + x)];
-      if (f & forbidden) c = kInfinity;
-      else if (rule == FieldRule::Solid) continue;
-      else if (f & kMapTight) c = tight_cost;
-      else if (f & kMapRoomy) c = roomy_cost;
-      else if (!(f & kMapSeen)) c = unknown_cost;
+      source(x, 0);
+      source(x, h_ - 1);
     }
   }
-  if (rule != FieldRule::Solid) {
-    const double res = map.resolution();
-    for (const VirtualObstacle& v : vos) {
-      const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
-      const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
-      for (std::int32_t y = std::max(ay, y0_); y <= std::min(by, y0_ + h_ - 1); ++y) {
-        for (std::int32_t x = std::max(ax, x0_); x <= std::min(bx, x0_ + w_ - 1); ++x) {
-          if (distance(map.center(x, y), v.center) > v.radius + 0.5 * res) continue;
-          double& c = cost[static_cast<std::size_t>((y - y0_) * w_ + (x - x0_))];
-          if (std::isfinite(c)) c = std::max(c, vo_cost);
-        }
+  propagate(heap);
+}
+
+bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x0_ + w_ && gy_ < y0_ + h_; }
+
+double GoalField::seed(std::int32_t x, std::int32_t y) const {
+  if (goal_inside()) return x0_ + x == gx_ && y0_ + y == gy_ ? 0.0 : kInfinity;
+  const bool rim = (cut_[0] && x == 0) || (cut_[2] && x == w_ - 1) || (cut_[1] && y == 0) || (cut_[3] && y == h_ - 1);
+  if (!rim || !std::isfinite(cost(flags_[static_cast<std::size_t>(y * w_ + x)]))) return kInfinity;
+  return octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution();
+}
+
+void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos,
+                           std::vector<std::uint8_t>& out) const {
+  map.copy_flags(x0_, y0_, w_, h_, out);
+  if (rule_ == FieldRule::Solid) return;
+  const double res = map.resolution();
+  for (const VirtualObstacle& v : vos) {
+    const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
+    const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+    for (std::int32_t y = std::max(ay, y0_); y <= std::min(by, y0_ + h_ - 1); ++y) {
+      for (std::int32_t x = std::max(ax, x0_); x <= std::min(bx, x0_ + w_ - 1); ++x) {
+        if (distance(map.center(x, y), v.center) > v.radius + 0.5 * res) continue;
+        out[static_cast<std::size_t>((y - y0_) * w_ + (x - x0_))] |= kInVirtualObstacle;
       }
     }
   }
+}
 
-  // Dijkstra from the goal cell, which is a source whatever it holds (the goal is in free space;
-  // its cell may still touch an obstacle's margin).
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  if (gx >= x0_ && gy >= y0_ && gx < x0_ + w_ && gy < y0_ + h_) {
-    const auto goal_index = static_cast<std::uint32_t>((gy - y0_) * w_ + (gx - x0_));
-    value_[goal_index] = 0.0;
-    open.push({0.0, goal_index});
-  } else {
-    auto source = [&](std::int32_t x, std::int32_t y) {
-      const auto k = static_cast<std::uint32_t>(y * w_ + x);
-      if (!std::isfinite(cost[k])) return;
-      value_[k] = distance(map.center(x0_ + x, y0_ + y), goal);
-      open.push({value_[k], k});
-    };
-    for (std::int32_t y = 0; y < h_; ++y) {
-      if (cut_[0]) source(0, y);
-      if (cut_[2]) source(w_ - 1, y);
-    }
-    for (std::int32_t x = 0; x < w_; ++x) {
-      if (cut_[1]) source(x, 0);
-      if (cut_[3]) source(x, h_ - 1);
-    }
+double GoalField::cost(std::uint8_t f) const {
+  // Cost per metre of entering a cell; infinite where the rule forbids it.
+  const std::uint8_t forbidden = rule_ == FieldRule::Solid    ? kMapSolid
+                                 : rule_ == FieldRule::Explore ? (kMapSolid | kMapClosed)
+                                                               : (kMapSolid | kMapTight | kMapClosed);
+  if (f & forbidden) return kInfinity;
+  if (rule_ == FieldRule::Solid) return 1.0;
+  double c = 1.0;
+  if (f & kMapTight) c = tight_cost_;
+  else if (f & kMapRoomy) c = roomy_cost_;
+  else if (!(f & kMapSeen)) c = unknown_cost_;
+  if (f & kInVirtualObstacle) c = std::max(c, vo_cost_);
+  return c;
+}
+
+namespace {
+
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+}  // namespace
+
+// The per-cell costs of the field being computed or repaired, made from flags_ by load_costs().
+static thread_local std::vector<double> t_cost;
+
+void GoalField::load_costs() const {
+  t_cost.resize(flags_.size());
+  for (std::size_t k = 0; k < flags_.size(); ++k) t_cost[k] = cost(flags_[k]);
+}
+
+inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const {
+  // From (x, y) into its neighbour d: infinite when the rule forbids the step. One expression
+  // for compute() and update(), so that both give the same bits.
+  const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
+  const double c = t_cost[static_cast<std::size_t>(ny * w_ + nx)];
+  if (c == kInfinity) return kInfinity;
+  const bool diagonal = d >= 4;
+  // A planned diagonal step may not cut the corner of a cell it may not enter; the optimistic
+  // test lets it (the body may pass where two cells only touch).
+  if (diagonal && rule_ != FieldRule::Solid &&
+      (t_cost[static_cast<std::size_t>(y * w_ + nx)] == kInfinity ||
+       t_cost[static_cast<std::size_t>(ny * w_ + x)] == kInfinity)) {
+    return kInfinity;
   }
-  const double res = map.resolution();
-  constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!open.empty()) {
-    const auto [v, k] = open.top();
-    open.pop();
+  return value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c;
+}
+
+void GoalField::push(std::vector<Item>& heap, Item item) {
+  heap.push_back(item);
+  std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+}
+
+void GoalField::propagate(std::vector<Item>& heap) {
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+    const auto [v, k] = heap.back();
+    heap.pop_back();
     if (v > value_[k]) continue;
     const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
     const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
     for (int d = 0; d < 8; ++d) {
       const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-      const auto nk = static_cast<std::size_t>(ny * w_ + nx);
-      if (!std::isfinite(cost[nk])) continue;
-      const bool diagonal = d >= 4;
-      // A planned diagonal step may not cut the corner of a cell it may not enter; the
-      // optimistic test lets it (the body may pass where two cells only touch).
-      if (diagonal && rule != FieldRule::Solid &&
-          (!std::isfinite(cost[static_cast<std::size_t>(y * w_ + nx)]) ||
-           !std::isfinite(cost[static_cast<std::size_t>(ny * w_ + x)]))) {
-        continue;
-      }
-      const double step = (diagonal ? std::numbers::sqrt2 : 1.0) * res * cost[nk];
-      if (v + step < value_[nk]) {
-        value_[nk] = v + step;
-        open.push({value_[nk], static_cast<std::uint32_t>(nk)});
+      const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
+      const double candidate = step_value(x, y, d);
+      if (candidate < value_[nk]) {
+        value_[nk] = candidate;
+        push(heap, {candidate, nk});
       }
     }
   }
 }
 
+double GoalField::best_from_neighbours(std::int32_t x, std::int32_t y) const {
+  double best = seed(x, y);
+  for (int d = 0; d < 8; ++d) {
+    // The neighbour u = (x, y) - delta steps into (x, y) along d.
+    const std::int32_t ux = x - kDx[d], uy = y - kDy[d];
+    if (ux < 0 || uy < 0 || ux >= w_ || uy >= h_) continue;
+    if (!std::isfinite(value_[static_cast<std::size_t>(uy * w_ + ux)])) continue;
+    best = std::min(best, step_value(ux, uy, d));
+  }
+  return best;
+}
+
+bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::size_t max_changes) {
+  if (map_ == nullptr || &map != map_ || w_ == 0) return false;
+  thread_local std::vector<std::uint8_t> fresh;
+  load_flags(map, vos, fresh);
+  thread_local std::vector<std::uint32_t> changed;
+  changed.clear();
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
+  }
+  if (changed.size() > max_changes) return false;
+  if (changed.empty()) return true;
+  // Dynamic Dijkstra (Ramalingam and Reps 1996, as LPA* and D* Lite repair a field): the cells
+  // whose value no neighbour supports any more under the new costs lose it, with everything
+  // that hung on them; they, and the cells whose cost fell, are then settled again from their
+  // neighbours. The result is the field compute() would give on the new map.
+  thread_local std::vector<std::uint32_t> check;
+  thread_local std::vector<std::uint8_t> lost;
+  check.clear();
+  lost.assign(fresh.size(), 0);
+  thread_local std::vector<std::uint32_t> cheaper;
+  cheaper.clear();
+  for (std::uint32_t k : changed) {
+    const double before = cost(flags_[k]);
+    flags_[k] = fresh[k];
+    const double after = cost(flags_[k]);
+    if (after > before) check.push_back(k);
+    if (after < before) cheaper.push_back(k);
+    // Its neighbours' diagonal steps round it may open or close.
+    if (std::isfinite(after) != std::isfinite(before)) {
+      const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
+      const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+      for (int d = 0; d < 8; ++d) {
+        const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
+        if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+        const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
+        if (std::isfinite(after)) cheaper.push_back(nk);
+        else check.push_back(nk);
+      }
+    }
+  }
+  load_costs();
+  thread_local std::vector<std::uint32_t> lost_cells;
+  lost_cells.clear();
+  while (!check.empty()) {
+    const std::uint32_t k = check.back();
+    check.pop_back();
+    if (lost[k] || !std::isfinite(value_[k])) continue;
+    const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
+    const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+    // Supported: its value is its seed, or a neighbour still holding its value steps into it
+    // for exactly that value.
+    bool supported = seed(x, y) == value_[k];
+    for (int d = 0; d < 8 && !supported; ++d) {
+      const std::int32_t ux = x - kDx[d], uy = y - kDy[d];
+      if (ux < 0 || uy < 0 || ux >= w_ || uy >= h_) continue;
+      const auto uk = static_cast<std::size_t>(uy * w_ + ux);
+      if (lost[uk] || !std::isfinite(value_[uk])) continue;
+      supported = step_value(ux, uy, d) == value_[k];
+    }
+    if (supported) continue;
+    lost[k] = 1;
+    lost_cells.push_back(k);
+    for (int d = 0; d < 8; ++d) {
+      const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
+      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+      const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
+      if (!lost[nk] && std::isfinite(value_[nk])) check.push_back(nk);
+    }
+  }
+  for (std::uint32_t k : lost_cells) value_[k] = kInfinity;
+  thread_local std::vector<Item> heap;
+  heap.clear();
+  auto settle = [&](std::uint32_t k) {
+    const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
+    const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+    const double best = best_from_neighbours(x, y);
+    if (best < value_[k]) {
+      value_[k] = best;
+      push(heap, {best, k});
+    }
+  };
+  for (std::uint32_t k : lost_cells) settle(k);
+  for (std::uint32_t k : cheaper) settle(k);
+  propagate(heap);
+  return true;
+}
+
+std::size_t GoalField::memory_bytes() const { return value_.capacity() * sizeof(double) + flags_.capacity(); }
+
 bool GoalField::near_cut(Vec2 p) const {
   if (map_ == nullptr) return false;
   const auto [ix, iy] = map_->cell_of(p);
-  constexpr std::int32_t kNear = kMaxSide / 4;
+  const std::int32_t kNear = max_side_ / 4;
   return (cut_[0] && ix - x0_ < kNear) || (cut_[1] && iy - y0_ < kNear) || (cut_[2] && x0_ + w_ - 1 - ix < kNear) ||
          (cut_[3] && y0_ + h_ - 1 - iy < kNear);
 }

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "forage/geometry/shapes.hpp"
+#include "forage/sensing/map_layer.hpp"
 #include "forage/sensing/observation.hpp"
 
 namespace forage {
@@ -89,12 +90,27 @@ class MemoryMap {
   /// The range sense() and see() map within, for a sensor range [m].
   double view_range(double sensor_range) const { return std::min(sensor_range, kMaxViewCells * resolution_); }
 
-  /// The box of cells that have any flag: [min_x, min_y] to [max_x, max_y]; empty() if none.
-  bool empty() const { return min_x_ > max_x_; }
-  std::int32_t min_x() const { return min_x_; }
-  std::int32_t min_y() const { return min_y_; }
-  std::int32_t max_x() const { return max_x_; }
-  std::int32_t max_y() const { return max_y_; }
+  /// The bytes the map holds: its tiles, their table, and the obstacles mapped in full.
+  std::size_t memory_bytes() const;
+
+  /// Reads the swarm's layer beside the map's own cells (none: own cells only): flags(),
+  /// copy_flags() and clear_line() see own | (layer & mask). The layer must outlive its use; the
+  /// map never writes it. cells() and add()'s fresh report own cells only.
+  void set_overlay(const MapLayer* layer, std::uint8_t mask) {
+    overlay_ = layer;
+    overlay_mask_ = mask;
+  }
+  /// Forgets the tiles none of whose cells lies within reach cells (along either axis) of the
+  /// cell (ix, iy): what keeps a robot's memory bounded however far it travels (issue 14.4).
+  void forget_beyond(std::int32_t ix, std::int32_t iy, std::int32_t reach);
+
+  /// The box of cells that have any flag, the overlay's among them: [min_x, min_y] to
+  /// [max_x, max_y]; empty() if none. It does not shrink when tiles are forgotten.
+  bool empty() const { return min_x() > max_x(); }
+  std::int32_t min_x() const { return overlay_ ? std::min(min_x_, overlay_->min_x()) : min_x_; }
+  std::int32_t min_y() const { return overlay_ ? std::min(min_y_, overlay_->min_y()) : min_y_; }
+  std::int32_t max_x() const { return overlay_ ? std::max(max_x_, overlay_->max_x()) : max_x_; }
+  std::int32_t max_y() const { return overlay_ ? std::max(max_y_, overlay_->max_y()) : max_y_; }
 
  private:
   static constexpr std::int32_t kTile = 32;
@@ -107,6 +123,8 @@ class MemoryMap {
   std::int32_t max_x_ = std::numeric_limits<std::int32_t>::min(), max_y_ = std::numeric_limits<std::int32_t>::min();
   // Obstacles (by kind and id) that were once wholly within range: nothing more to learn of them.
   std::unordered_set<std::uint64_t> complete_;
+  const MapLayer* overlay_ = nullptr;
+  std::uint8_t overlay_mask_ = 0xff;
 };
 
 /// Which cells a field may cross.
@@ -126,20 +144,36 @@ class GoalField {
   /// vos: known virtual obstacles; but with FieldRule::Solid the cells inside one cost vo_cost
   /// per metre instead of 1, roomy cells roomy_cost, tight ones (where allowed) tight_cost, and
   /// cells never seen unknown_cost (Solid: every cell it may cross costs 1).
-  /// window: when finite, the field covers only the box round robot and goal grown by it [m]
-  /// (a way that would leave it is not seen); infinite, the box of every known cell as well.
+  /// window: when finite, the field covers only the box round robot and goal grown by it [m],
+  /// cut to the box round the robot grown by it, whose sides cut off hold the octile distance to
+  /// the goal (a way that would leave it is not seen); infinite, the box of every known cell as
+  /// well, cut to kMaxSide cells a side.
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
                double window = kInfinity, double unknown_cost = 1.0);
+
+  /// Brings the field up to date with map and vos (changed since compute() or the last update)
+  /// over the same box, goal, rule and costs, repairing only the cells whose value changes:
+  /// the same values as compute() would give now (issue 14.4). False, and the field unchanged,
+  /// when more than max_changes cells changed (compute() anew is then cheaper) or there is no
+  /// field of this map to update.
+  bool update(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::size_t max_changes);
 
   /// The field at p: the value of p's cell plus the distance to its centre; infinite outside the
   /// box or in a cell the field may not cross.
   double at(Vec2 p) const;
   /// True when p lies in the box the field covers.
   bool covers(Vec2 p) const;
-  /// True when the box was cut to kMaxSide cells and p is within a quarter of it of a side cut
-  /// off: time for a field round where the robot now is.
+  /// True when the box was cut (to kMaxSide cells, or the window's width round the robot) and p
+  /// is within a quarter of its side of a side cut off: time for a field round where it now is.
   bool near_cut(Vec2 p) const;
+
+  /// The bytes the field holds.
+  std::size_t memory_bytes() const;
+  /// The rule and the goal's cell of the last compute(); the number of cells of its box.
+  FieldRule rule() const { return rule_; }
+  std::pair<std::int32_t, std::int32_t> goal_cell() const { return {gx_, gy_}; }
+  std::size_t cells() const { return value_.size(); }
 
   /// Most cells a side of the field's box: 768, beyond every arena of scenarios/ at 0.5 m.
   static constexpr std::int32_t kMaxSide = 768;
@@ -150,11 +184,33 @@ class GoalField {
  private:
   /// The value of a cell; infinite outside the box.
   double cell_value(std::int32_t ix, std::int32_t iy) const;
+  using Item = std::pair<double, std::uint32_t>;
+  /// A cell's flags, with this bit when it lies in a virtual obstacle.
+  static constexpr std::uint8_t kInVirtualObstacle = 0x80;
+  void load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& out) const;
+  /// Cost per metre of entering a cell with flags f; infinite where the rule forbids it.
+  double cost(std::uint8_t f) const;
+  bool goal_inside() const;
+  /// The value a source holds at box cell (x, y): the goal's cell 0, a cut side's cell its
+  /// octile distance; infinite for any other cell.
+  double seed(std::int32_t x, std::int32_t y) const;
+  /// The value (x, y)'s neighbour d gets through (x, y); infinite when the step is forbidden.
+  double step_value(std::int32_t x, std::int32_t y, int d) const;
+  double best_from_neighbours(std::int32_t x, std::int32_t y) const;
+  /// Fills the thread's cost scratch from flags_, for step_value().
+  void load_costs() const;
+  static void push(std::vector<Item>& heap, Item item);
+  void propagate(std::vector<Item>& heap);
 
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  std::int32_t max_side_ = kMaxSide;  // most cells a side of this field's box
   std::array<bool, 4> cut_{};  // sides cut off: low x, low y, high x, high y
   std::vector<double> value_;
+  std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
+  std::int32_t gx_ = 0, gy_ = 0;     // the goal's cell
+  FieldRule rule_ = FieldRule::Plan;
+  double vo_cost_ = 3.0, roomy_cost_ = 4.0, tight_cost_ = 16.0, unknown_cost_ = 1.0;
 };
 
 }  // namespace forage

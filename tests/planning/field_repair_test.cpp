@@ -1,0 +1,189 @@
+// Issue 14.4: swbfo's field at swarm scale. A field repaired where the map changed holds the
+// values a field computed anew would; the window round the robot agrees with the whole box where
+// nothing is known beyond it; the swarm's layer read in place gives the field a merged map would;
+// a robot's map stays within its bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "forage/planning/memory_map.hpp"
+#include "forage/planning/registry.hpp"
+#include "forage/planning/swbfo.hpp"
+#include "forage/sim/simulation.hpp"
+
+namespace forage {
+namespace {
+
+constexpr std::uint8_t kFlagChoices[] = {kMapRoomy, kMapRoomy | kMapTight, kMapRoomy | kMapTight | kMapSolid, kMapClosed,
+                                         kMapSeen};
+
+void scatter(MemoryMap& map, std::mt19937_64& rng, int cells, Vec2 centre, double spread) {
+  std::uniform_real_distribution<double> u(-spread, spread);
+  std::uniform_int_distribution<int> pick(0, 4);
+  for (int k = 0; k < cells; ++k) {
+    const auto [ix, iy] = map.cell_of(centre + Vec2{u(rng), u(rng)});
+    // Small blobs, so that ways close and open as they do round sensed obstacles.
+    const std::uint8_t f = kFlagChoices[pick(rng)];
+    for (int dy = 0; dy < 3; ++dy) {
+      for (int dx = 0; dx < 3; ++dx) map.add(ix + dx, iy + dy, f);
+    }
+  }
+}
+
+void expect_same_field(const GoalField& a, const GoalField& b, const MemoryMap& map, Vec2 centre, double half) {
+  int finite = 0;
+  for (double y = centre.y - half; y <= centre.y + half; y += map.resolution()) {
+    for (double x = centre.x - half; x <= centre.x + half; x += map.resolution()) {
+      const auto [ix, iy] = map.cell_of({x, y});
+      const Vec2 c = map.center(ix, iy);
+      ASSERT_EQ(a.at(c), b.at(c)) << c.x << ", " << c.y;
+      finite += std::isfinite(a.at(c)) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(finite, 100);
+}
+
+TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    MemoryMap map({{0.0, 0.0}, {100.0, 100.0}}, 0.25);
+    const Vec2 robot{50.0, 50.0};
+    // A far goal (the box's sides cut off are sources) and one inside the box.
+    const Vec2 goal = seed % 2 == 0 ? Vec2{95.0, 80.0} : Vec2{56.0, 47.0};
+    scatter(map, rng, 60, robot, 12.0);
+    std::vector<VirtualObstacle> vos;
+    GoalField repaired;
+    repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
+    for (int round = 0; round < 4; ++round) {
+      // Dearer, blocked and cheaper ground, a virtual obstacle, and closed ways opened again.
+      scatter(map, rng, 15, robot, 12.0);
+      if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
+      if (round == 2) map.clear_closed();
+      ASSERT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
+      GoalField fresh;
+      fresh.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
+      SCOPED_TRACE(testing::Message() << "seed " << seed << " round " << round);
+      expect_same_field(repaired, fresh, map, robot, 12.0);
+    }
+  }
+}
+
+TEST(FieldRepair, TooManyChangesLeaveTheFieldToBeComputedAnew) {
+  MemoryMap map({{0.0, 0.0}, {100.0, 100.0}}, 0.25);
+  GoalField field;
+  field.compute(map, {90.0, 90.0}, {50.0, 50.0}, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0);
+  const double before = field.at({50.0, 50.0});
+  map.see({50.0, 50.0}, 8.0, nullptr);
+  EXPECT_FALSE(field.update(map, {}, 10));
+  EXPECT_EQ(field.at({50.0, 50.0}), before);
+  EXPECT_TRUE(field.update(map, {}, field.cells()));
+}
+
+TEST(FieldWindow, TheWindowAgreesWithTheWholeBoxWhenNothingIsKnownBeyondIt) {
+  // A wall across the way, 3 m ahead of the robot; the goal 80 m off; unknown ground costs 1.
+  // The window's cut sides hold the octile distance, which is what the whole box's free ground
+  // gives: the robot's value and its way round the wall are the same.
+  MemoryMap map({{0.0, 0.0}, {200.0, 200.0}}, 0.5);
+  const Vec2 robot{60.0, 100.0}, goal{140.0, 100.0};
+  for (double y = 96.0; y <= 106.0; y += 0.25) {
+    const auto [ix, iy] = map.cell_of({63.0, y});
+    map.add(ix, iy, kMapSolid | kMapTight | kMapRoomy);
+  }
+  GoalField window, whole;
+  window.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0);
+  whole.compute(map, goal, robot, {}, FieldRule::Plan);
+  ASSERT_TRUE(window.covers(robot));
+  EXPECT_FALSE(window.covers({90.0, 100.0}));  // the window is the robot's surroundings
+  EXPECT_NEAR(window.at(robot), whole.at(robot), 1e-9);
+  const auto a = window.descent(robot, 20), b = whole.descent(robot, 20);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << k;
+}
+
+TEST(SwarmLayer, AMapReadingTheLayerGivesTheFieldOfAMergedMap) {
+  std::mt19937_64 rng(7);
+  const Aabb bounds{{0.0, 0.0}, {100.0, 100.0}};
+  MemoryMap own(bounds, 0.25), merged(bounds, 0.25), swarm_cells(bounds, 0.25);
+  scatter(own, rng, 30, {50.0, 50.0}, 10.0);
+  scatter(swarm_cells, rng, 30, {50.0, 50.0}, 10.0);
+  MapLayer layer;
+  for (const MapCell& c : swarm_cells.cells()) layer.add(c);
+  for (const MapCell& c : own.cells()) merged.add(c.ix, c.iy, c.flags);
+  for (const MapCell& c : swarm_cells.cells()) merged.add(c.ix, c.iy, c.flags);
+  own.set_overlay(&layer, 0xff);
+  for (const MapCell& c : merged.cells()) ASSERT_EQ(own.flags(c.ix, c.iy), c.flags);
+  const Vec2 goal{90.0, 70.0}, robot{50.0, 50.0};
+  GoalField a, b;
+  a.compute(own, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 15.0, 2.0);
+  b.compute(merged, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 15.0, 2.0);
+  expect_same_field(a, b, own, robot, 12.0);
+  EXPECT_EQ(own.clear_line(robot, goal, kMapSolid), merged.clear_line(robot, goal, kMapSolid));
+  // The mask hides the swarm's closed ways once the robot tries its own again.
+  for (const MapCell& c : swarm_cells.cells()) {
+    own.set_overlay(nullptr, 0xff);
+    const std::uint8_t mine = own.flags(c.ix, c.iy);
+    own.set_overlay(&layer, static_cast<std::uint8_t>(~kMapClosed));
+    EXPECT_EQ(own.flags(c.ix, c.iy) & kMapClosed, mine & kMapClosed);
+    EXPECT_EQ(own.flags(c.ix, c.iy) & ~kMapClosed, (mine | c.flags) & ~kMapClosed);
+  }
+}
+
+TEST(MemoryBound, AMapForgetsTheTilesBeyondItsReach) {
+  MemoryMap map({{0.0, 0.0}, {1000.0, 1000.0}}, 0.25);
+  for (double x = 10.0; x < 990.0; x += 2.0) map.see({x, 500.0}, 14.0, nullptr);
+  const std::size_t all = map.memory_bytes();
+  const auto [ix, iy] = map.cell_of({990.0, 500.0});
+  map.forget_beyond(ix, iy, 100);
+  // What is left lies within 100 cells and a tile: at most ceil(201 / 32) + 1 tiles a side.
+  EXPECT_LT(map.memory_bytes(), all / 10);
+  EXPECT_EQ(map.flags(map.cell_of({500.0, 500.0}).first, iy), 0);
+  EXPECT_NE(map.flags(ix - 50, iy), 0);
+  for (const MapCell& c : map.cells()) {
+    EXPECT_LE(std::abs(c.ix - ix), 100 + 32);
+    EXPECT_LE(std::abs(c.iy - iy), 100 + 32);
+  }
+}
+
+Scenario swarm(bool layer) {
+  // Six robots to one goal behind a wall: they share what they map.
+  Scenario s;
+  s.name = "layer";
+  s.bounds = {{-40.0, -40.0}, {40.0, 40.0}};
+  s.goal = Vec2{0.0, 30.0};
+  s.obstacles.push_back({Wall{{{-15.0, 10.0}, {15.0, 10.0}}, 1.0}, {}});
+  for (int k = 0; k < 6; ++k) s.robots.push_back({.name = "r" + std::to_string(k), .start = {-10.0 + 4.0 * k, -25.0}});
+  s.sim.max_time = 120.0;
+  // A comm range beyond the arena delivers everything at once, as the layer does, but through
+  // each robot's list.
+  if (!layer) s.swarm.comm_range = 1e4;
+  return s;
+}
+
+TEST(SwarmLayer, RobotsReachTheGoalWithTheLayerAsWithLists) {
+  for (bool layer : {true, false}) {
+    Simulation sim(swarm(layer));
+    const Trace& trace = sim.run();
+    for (const RobotTrace& r : trace.robots) EXPECT_EQ(r.status, RobotStatus::Reached) << r.name << " layer " << layer;
+  }
+}
+
+TEST(MemoryBound, ASwbfoRobotsBytesStayBoundedOnALongRun) {
+  // One robot across a 1 km arena: its map keeps what a field can read, not its whole path.
+  Scenario s;
+  s.name = "long";
+  s.bounds = {{0.0, 0.0}, {1000.0, 60.0}};
+  s.robots.push_back({.name = "r", .start = {10.0, 30.0}, .goal = Vec2{990.0, 30.0}});
+  for (double x = 40.0; x < 980.0; x += 25.0) s.obstacles.push_back({Circle{{x, 30.0 + (static_cast<int>(x) % 2 ? 4.0 : -4.0)}, 2.0}, {}});
+  s.sim.max_time = 900.0;
+  Simulation sim(s);
+  std::size_t most = 0;
+  while (sim.step()) most = std::max(most, sim.planner_memory_bytes());
+  EXPECT_EQ(sim.trace().robots[0].status, RobotStatus::Reached);
+  // The bound: tiles within kMaxSide cells of the robot (a 1 KB tile per 32 x 32 cells, 2·768
+  // cells across and 60 m high: 50 x 8 tiles), and the field's box.
+  EXPECT_LT(most, std::size_t{50 * 8 * 1200 + GoalField::kMaxSide * GoalField::kMaxSide * 9});
+}
+
+}  // namespace
+}  // namespace forage
