@@ -70,11 +70,24 @@ PlanStep SwbfoPlanner::step(const Observation& obs) {
   std::vector<MapCell> fresh;
   remember(obs, fresh);
   PlanStep out = descend(obs);
+  if (obs.swarm_map != nullptr) {
+    // What the swarm's layer already holds needs no sharing again.
+    const MapLayer& layer = *obs.swarm_map;
+    std::erase_if(fresh, [&](const MapCell& c) { return (c.flags & ~layer.flags(c.ix, c.iy)) == 0; });
+  }
   // Share what was learnt: the cells this robot mapped or closed (the swarm's own come back
   // marked with their robot and are not sent again).
   if (out.mapped.empty()) out.mapped = std::move(fresh);
   else out.mapped.insert(out.mapped.end(), fresh.begin(), fresh.end());
   return out;
+}
+
+std::size_t SwbfoPlanner::memory_bytes() const {
+  constexpr std::size_t kNode = 2 * sizeof(void*) + sizeof(std::uint64_t);  // a node of way_cells_
+  return map_.memory_bytes() + field_.memory_bytes() + path_.capacity() * sizeof(Vec2) +
+         changed_.capacity() * sizeof(std::uint64_t) + way_cells_.size() * kNode +
+         way_cells_.bucket_count() * sizeof(void*) + known_vos_.capacity() * sizeof(VirtualObstacle) +
+         last_candidates_.capacity() * sizeof(Vec2);
 }
 
 void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh) {
@@ -94,6 +107,25 @@ void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh)
     map_.see(p, std::max(obs.sensor_range - body, 0.5 * obs.sensor_range), &fresh);
     seen_once_ = true;
     seen_at_ = p;
+  }
+  if (obs.swarm_map != nullptr) {
+    // The swarm's map is read in place (the closed ways too, until the robot tries its own
+    // again: then it tries the swarm's). What changed on it since the field is found by tile,
+    // in way_touched(); newly seen ground there is taken in at the next refresh.
+    map_.set_overlay(obs.swarm_map, closed_cleared_ ? static_cast<std::uint8_t>(~kMapClosed) : std::uint8_t{0xff});
+    if (obs.swarm_map->stamp() > field_layer_stamp_) {
+      map_changed_ = true;
+      seen_changed_ = true;
+    }
+  }
+  if (map_.memory_bytes() > forget_check_bytes_) {
+    // The memory bound: what no field can read. A field's box lies within kMaxSide cells of the
+    // robot; with the swarm's layer, every own cell beyond the view is in the layer already.
+    const auto [ix, iy] = map_.cell_of(p);
+    const double view = map_.view_range(obs.sensor_range) / map_.resolution();
+    const auto reach = obs.swarm_map != nullptr ? static_cast<std::int32_t>(std::ceil(view)) + 1 : GoalField::kMaxSide;
+    map_.forget_beyond(ix, iy, reach);
+    forget_check_bytes_ = 2 * map_.memory_bytes();
   }
   for (; shared_read_ < obs.shared_map.size(); ++shared_read_) {
     const MapCell& c = obs.shared_map[shared_read_];
@@ -127,6 +159,18 @@ bool SwbfoPlanner::way_touched() const {
   // shortest unless one of them lies on it.
   for (std::uint64_t c : changed_) {
     if (way_cells_.contains(c)) return true;
+  }
+  // The swarm's layer: in a tile of the way that gained a blocking or dearer cell, a way cell
+  // whose flags (but seen) differ from those the field was computed with.
+  if (layer_ != nullptr && layer_->stamp() > field_layer_stamp_) {
+    for (const WayTile& w : way_tiles_) {
+      const MapLayer::Tile* t = layer_->tile(w.tx, w.ty);
+      if (t == nullptr || t->blocking_stamp <= field_layer_stamp_) continue;
+      for (std::size_t k = w.begin; k < w.end; ++k) {
+        const MapCell& c = way_flags_[k];
+        if (((map_.flags(c.ix, c.iy) ^ c.flags) & ~kMapSeen) != 0) return true;
+      }
+    }
   }
   return false;
 }
@@ -384,12 +428,18 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
 
 void SwbfoPlanner::refresh_field(const Observation& obs) {
   const Vec2 p = obs.pose.position;
-  // Over a window round the robot and its goal first, grown while it holds no way: a field over
-  // the whole arena would cost the arena's cells every second.
-  if (window_margin_ == 0.0) window_margin_ = 2.0 * obs.sensor_range;
+  // Over a window round the robot first, grown while it holds no way: a field over the whole
+  // arena would cost the arena's cells every second. Each field starts small again: the window
+  // grows only where the way needs it (issue 14.4).
+  window_margin_ = obs.sensor_range;
   const Aabb& b = context_.bounds;
   const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
-  for (;;) {
+  // The last field repaired where the map changed, rather than computed anew, while it is a
+  // planned one for this goal and the robot stays well inside it (issue 14.4).
+  const bool repaired = field_valid_ && field_.rule() == FieldRule::Plan && field_.goal_cell() == map_.cell_of(obs.goal) &&
+                        field_.covers(p) && !field_.near_cut(p) && field_.update(map_, known_vos_, field_.cells() / 8) &&
+                        std::isfinite(field_near(p));
+  for (; !repaired;) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
                    params_.unknown_cost);
     if (std::isfinite(field_near(p)) || !std::isfinite(window_margin_)) break;
@@ -403,21 +453,47 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Explore, 3.0, 4.0, 16.0, GoalField::kInfinity,
                    params_.unknown_cost);
   };
-  if (!std::isfinite(field_near(p))) explore();
-  if (!std::isfinite(field_near(p))) {
+  if (!repaired && !std::isfinite(field_near(p))) explore();
+  if (!repaired && !std::isfinite(field_near(p))) {
     map_.clear_closed();
+    if (obs.swarm_map != nullptr && !closed_cleared_) {
+      closed_cleared_ = true;  // the swarm's closed ways too, from now on
+      map_.set_overlay(obs.swarm_map, static_cast<std::uint8_t>(~kMapClosed));
+    }
     explore();
   }
-  if (!std::isfinite(field_near(p))) field_.compute(map_, obs.goal, p, {}, FieldRule::Solid);
+  if (!repaired && !std::isfinite(field_near(p))) field_.compute(map_, obs.goal, p, {}, FieldRule::Solid);
   field_valid_ = true;
   field_time_ = obs.t;
   // The cells of the way down and their neighbours, for way_touched().
   way_cells_.clear();
+  way_tiles_.clear();
+  way_flags_.clear();
+  layer_ = obs.swarm_map;
+  field_layer_stamp_ = layer_ != nullptr ? layer_->stamp() : 0;
   for (Vec2 w : field_.descent(p, 4000)) {
     const auto [ix, iy] = map_.cell_of(w);
     for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) way_cells_.insert(cell_key(ix + dx, iy + dy));
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!way_cells_.insert(cell_key(ix + dx, iy + dy)).second) continue;
+        if (layer_ != nullptr && map_.inside(ix + dx, iy + dy)) {
+          way_flags_.push_back({.ix = ix + dx, .iy = iy + dy, .flags = map_.flags(ix + dx, iy + dy)});
+        }
+      }
     }
+  }
+  // The way's cells by tile, for way_touched()'s look at the layer's tiles.
+  std::sort(way_flags_.begin(), way_flags_.end(), [](const MapCell& u, const MapCell& v) {
+    const auto ku = cell_key(u.ix / MapLayer::kTile, u.iy / MapLayer::kTile);
+    const auto kv = cell_key(v.ix / MapLayer::kTile, v.iy / MapLayer::kTile);
+    return ku != kv ? ku < kv : cell_key(u.ix, u.iy) < cell_key(v.ix, v.iy);
+  });
+  for (std::size_t k = 0; k < way_flags_.size(); ++k) {
+    const std::int32_t tx = way_flags_[k].ix / MapLayer::kTile, ty = way_flags_[k].iy / MapLayer::kTile;
+    if (way_tiles_.empty() || way_tiles_.back().tx != tx || way_tiles_.back().ty != ty) {
+      way_tiles_.push_back({.tx = tx, .ty = ty, .begin = k, .end = k});
+    }
+    way_tiles_.back().end = k + 1;
   }
 }
 

@@ -110,7 +110,8 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
                         .sensor_range = scenario.sensor.range,
                         .obstacles = sensed,
                         .virtual_obstacles = virtual_obstacles,
-                        .shared_map = board.map_known_by(i)};
+                        .shared_map = board.map_known_by(i),
+                        .swarm_map = board.map_layer()};
   PlanStep step = a.planner->step(obs);
   a.plan_status = step.status;
   a.mode = step.mode;

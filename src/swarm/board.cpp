@@ -121,6 +121,10 @@ void LocalBoard::publish(std::span<const VirtualObstacle> items) {
 }
 
 void LocalBoard::publish_map(std::span<const MapCell> items) {
+  if (everyone_knows_all_) {
+    for (const MapCell& c : items) layer_.add(c);
+    return;
+  }
   for (const MapCell& c : items) map_.publish(c, everyone_knows_all_, params_.share);
 }
 

@@ -80,7 +80,10 @@ TEST(Board, MapCellsAreSharedLikeVirtualObstacles) {
   const MapCell c = cell(1, 1.0);
   all.publish_map({&c, 1});
   all.exchange(1.0, kNear, kAllIn);
-  for (std::uint32_t i = 0; i < 3; ++i) EXPECT_EQ(all.map_known_by(i).size(), 1u) << i;
+  // Everyone knows everything: one layer for all, no list per robot.
+  ASSERT_NE(all.map_layer(), nullptr);
+  EXPECT_EQ(all.map_layer()->flags(0, 0), 1);
+  for (std::uint32_t i = 0; i < 3; ++i) EXPECT_TRUE(all.map_known_by(i).empty()) << i;
   EXPECT_TRUE(all.known_by(0).empty());  // a map cell is not a virtual obstacle
 
   LocalBoard off({.share = false}, 3);

@@ -83,6 +83,7 @@ class SwbfoPlanner final : public LocalPlanner {
   SwbfoPlanner(const SwbfoParams& params, const PlannerContext& context);
   std::string_view name() const override { return "swbfo"; }
   PlanStep step(const Observation& obs) override;
+  std::size_t memory_bytes() const override;
 
  private:
   PlanStep forage(const Observation& obs);
@@ -134,6 +135,18 @@ class SwbfoPlanner final : public LocalPlanner {
   bool mapped_once_ = false;
   Vec2 mapped_at_;
   std::size_t shared_read_ = 0;      // how much of obs.shared_map has been merged
+  // The swarm's layer (Observation::swarm_map), when there is one: its stamp when the field was
+  // computed, and the tiles of the field's way, for way_touched().
+  const MapLayer* layer_ = nullptr;
+  std::uint64_t field_layer_stamp_ = 0;
+  struct WayTile {
+    std::int32_t tx = 0, ty = 0;
+    std::size_t begin = 0, end = 0;  // its cells in way_flags_
+  };
+  std::vector<WayTile> way_tiles_;
+  std::vector<MapCell> way_flags_;   // the way's cells with their flags then, by tile
+  bool closed_cleared_ = false;      // the swarm's closed ways are tried again
+  std::size_t forget_check_bytes_ = 64 * 1024;  // the map is pruned when it holds more
   std::vector<VirtualObstacle> known_vos_;
   std::vector<Vec2> last_candidates_;
 };

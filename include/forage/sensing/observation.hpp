@@ -59,6 +59,8 @@ struct VirtualObstacle {
 /// One cell of a robot's memory map (planning/memory_map.hpp), as the swarm shares it: the
 /// cell's indices on the arena's grid, what the robot learnt of it (MapFlag bits), who learnt it
 /// and when.
+class MapLayer;
+
 struct MapCell {
   std::int32_t ix = 0;
   std::int32_t iy = 0;
@@ -81,6 +83,10 @@ struct Observation {
   /// Every map cell the swarm has shared with this robot, in the order it learnt them (its own
   /// among them). The list only grows, so a planner may remember how far it has read.
   std::span<const MapCell> shared_map;
+  /// When every robot knows everything the swarm maps: the swarm's map as one layer
+  /// (sensing/map_layer.hpp), its own cells among them, up to the last tick; shared_map is then
+  /// empty. Read it beside the robot's own map instead of copying it.
+  const MapLayer* swarm_map = nullptr;
 };
 
 }  // namespace forage

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "forage/sensing/map_layer.hpp"
 #include "forage/sensing/observation.hpp"
 #include "forage/world/scenario.hpp"
 
@@ -49,6 +50,9 @@ class VirtualObstacleBoard {
     (void)robot;
     return {};
   }
+  /// When every robot knows every map cell at once: all of them as one layer (map_known_by() is
+  /// then empty); none otherwise.
+  virtual const MapLayer* map_layer() const { return nullptr; }
 };
 
 /// The in-memory board with SwarmParams' communication model, the same for virtual obstacles
@@ -58,7 +62,8 @@ class VirtualObstacleBoard {
 /// - comm_range: it receives it only at a tick when it is within comm_range of the creator and
 ///   both are in the world (none = unlimited; then delivery needs no creator).
 /// With sharing, no range and no latency, every robot knows everything at every tick: the board
-/// then keeps one list for all, so its memory does not grow with the number of robots.
+/// then keeps one list of virtual obstacles and one map layer for all, so its memory does not
+/// grow with the number of robots.
 class LocalBoard final : public VirtualObstacleBoard {
  public:
   LocalBoard(const SwarmParams& params, std::size_t robots);
@@ -70,6 +75,7 @@ class LocalBoard final : public VirtualObstacleBoard {
   void query(std::uint32_t robot, Vec2 p, double range, std::vector<VirtualObstacle>& out) const override;
   void publish_map(std::span<const MapCell> items) override;
   std::span<const MapCell> map_known_by(std::uint32_t robot) const override;
+  const MapLayer* map_layer() const override { return everyone_knows_all_ ? &layer_ : nullptr; }
 
  private:
   /// One kind of shared item (it has .robot and .t) under the communication model.
@@ -98,6 +104,9 @@ class LocalBoard final : public VirtualObstacleBoard {
   bool everyone_knows_all_;
   Channel<VirtualObstacle> vos_;
   Channel<MapCell> map_;
+  // When everyone knows everything: every map cell ORed into one layer, held once for the swarm
+  // (a list of every cell, read by every robot, costs robots x cells).
+  MapLayer layer_;
   // When everyone knows everything: every virtual obstacle binned by the cell of its centre, for query().
   static constexpr double kCell = 16.0;  // [m]
   double max_radius_ = 0.0;
