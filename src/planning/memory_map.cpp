@@ -261,17 +261,13 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   w_ = std::min(map.width() - 1, hi_x + kBorder) - x0_ + 1;
   h_ = std::min(map.height() - 1, hi_y + kBorder) - y0_ + 1;
   // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
-  // arena and however far the goal (issue 11.3). With a finite window, at most the window's
-  // width round the robot (issue 14.4): the field covers the robot's surroundings, not the way
-  // to a goal far off, and grows only where that holds no way (the caller doubles the window).
-  // A side cut off is then a source whose cells hold their octile distance to the goal's cell:
-  // the exact grid distance over free ground of cost 1, so the least any way beyond could cost.
+  // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
+  // hold their octile distance to the goal's cell: the exact grid distance over free ground of
+  // cost 1, so the least any way beyond could cost. (A box round the robot alone, with such
+  // sides, was tried for issue 14.4: it forgets the known ground between robot and goal, and a
+  // robot at a long wall went back and forth until timeout.)
   const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
   max_side_ = kMaxSide;
-  if (std::isfinite(window)) {
-    const double cells = 2.0 * (std::ceil(window / map.resolution()) + kBorder) + 1.0;
-    max_side_ = static_cast<std::int32_t>(std::min(cells, static_cast<double>(kMaxSide)));
-  }
   auto cut = [this](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
     if (size <= max_side_) return;
     lo = std::clamp(robot_cell - max_side_ / 2, lo, lo + size - max_side_);

@@ -428,10 +428,9 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
 
 void SwbfoPlanner::refresh_field(const Observation& obs) {
   const Vec2 p = obs.pose.position;
-  // Over a window round the robot first, grown while it holds no way: a field over the whole
-  // arena would cost the arena's cells every second. Each field starts small again: the window
-  // grows only where the way needs it (issue 14.4).
-  window_margin_ = obs.sensor_range;
+  // Over a window round the robot and its goal first, grown while it holds no way: a field over
+  // the whole arena would cost the arena's cells every second.
+  if (window_margin_ == 0.0) window_margin_ = 2.0 * obs.sensor_range;
   const Aabb& b = context_.bounds;
   const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   // The last field repaired where the map changed, rather than computed anew, while it is a

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <queue>
 #include <random>
 
 #include "forage/planning/memory_map.hpp"
@@ -80,25 +82,60 @@ TEST(FieldRepair, TooManyChangesLeaveTheFieldToBeComputedAnew) {
   EXPECT_TRUE(field.update(map, {}, field.cells()));
 }
 
-TEST(FieldWindow, TheWindowAgreesWithTheWholeBoxWhenNothingIsKnownBeyondIt) {
-  // A wall across the way, 3 m ahead of the robot; the goal 80 m off; unknown ground costs 1.
-  // The window's cut sides hold the octile distance, which is what the whole box's free ground
-  // gives: the robot's value and its way round the wall are the same.
-  MemoryMap map({{0.0, 0.0}, {200.0, 200.0}}, 0.5);
-  const Vec2 robot{60.0, 100.0}, goal{140.0, 100.0};
-  for (double y = 96.0; y <= 106.0; y += 0.25) {
+/// Brute force: Dijkstra from cell (gx, gy) over the whole w x h grid, 8-connected, cost 1 a
+/// cell and no corner cutting, blocked where blocked(x, y).
+template <class Blocked>
+std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Blocked blocked) {
+  std::vector<double> d(static_cast<std::size_t>(w * h), GoalField::kInfinity);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d[static_cast<std::size_t>(gy * w + gx)] = 0.0;
+  open.push({0.0, gy * w + gx});
+  while (!open.empty()) {
+    const auto [v, k] = open.top();
+    open.pop();
+    if (v > d[static_cast<std::size_t>(k)]) continue;
+    const int x = k % w, y = k / w;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h || blocked(nx, ny)) continue;
+        if (dx != 0 && dy != 0 && (blocked(x + dx, y) || blocked(x, y + dy))) continue;
+        const double n = v + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res;
+        if (n < d[static_cast<std::size_t>(ny * w + nx)]) {
+          d[static_cast<std::size_t>(ny * w + nx)] = n;
+          open.push({n, ny * w + nx});
+        }
+      }
+    }
+  }
+  return d;
+}
+
+TEST(FieldWindow, ACutFieldAgreesWithTheWholeGridWhenNothingIsKnownBeyondIt) {
+  // A wall across the way, 3 m ahead of the robot; the goal 250 m off, beyond kMaxSide cells;
+  // unknown ground costs 1. The cut sides hold the octile distance, which is what free ground
+  // beyond gives: the robot's value is the whole grid's (brute-force Dijkstra).
+  MemoryMap map({{0.0, 0.0}, {400.0, 200.0}}, 0.25);
+  const Vec2 robot{60.0, 100.0}, goal{310.0, 100.0};
+  for (double y = 95.0; y <= 104.0; y += 0.1) {
     const auto [ix, iy] = map.cell_of({63.0, y});
     map.add(ix, iy, kMapSolid | kMapTight | kMapRoomy);
   }
-  GoalField window, whole;
-  window.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0);
-  whole.compute(map, goal, robot, {}, FieldRule::Plan);
-  ASSERT_TRUE(window.covers(robot));
-  EXPECT_FALSE(window.covers({90.0, 100.0}));  // the window is the robot's surroundings
-  EXPECT_NEAR(window.at(robot), whole.at(robot), 1e-9);
-  const auto a = window.descent(robot, 20), b = whole.descent(robot, 20);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << k;
+  GoalField field;
+  field.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0);
+  ASSERT_TRUE(field.covers(robot));
+  EXPECT_FALSE(field.covers(goal));  // cut: 1000 cells apart
+  const auto [gx, gy] = map.cell_of(goal);
+  const auto truth = brute_field(map.width(), map.height(), gx, gy, map.resolution(),
+                                 [&](int x, int y) { return (map.flags(x, y) & kMapTight) != 0; });
+  const auto [rx, ry] = map.cell_of(robot);
+  for (int dy = -8; dy <= 8; dy += 4) {
+    for (int dx = -8; dx <= 8; dx += 4) {
+      const Vec2 c = map.center(rx + dx, ry + dy);
+      EXPECT_NEAR(field.at(c), truth[static_cast<std::size_t>((ry + dy) * map.width() + rx + dx)], 1e-9) << dx << ", " << dy;
+    }
+  }
 }
 
 TEST(SwarmLayer, AMapReadingTheLayerGivesTheFieldOfAMergedMap) {

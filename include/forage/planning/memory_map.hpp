@@ -21,7 +21,8 @@
 // time the robot cannot follow the field it has learnt at least one new cell.
 //
 // The grid is stored in 32 x 32 tiles made on first write, so a robot's memory grows with what
-// it has seen, not with the arena.
+// it has seen, not with the arena; forget_beyond() bounds it by a reach round the robot. A swarm
+// layer (sensing/map_layer.hpp) may be read in place beside the map's own cells.
 
 #include <algorithm>
 #include <array>
@@ -144,10 +145,10 @@ class GoalField {
   /// vos: known virtual obstacles; but with FieldRule::Solid the cells inside one cost vo_cost
   /// per metre instead of 1, roomy cells roomy_cost, tight ones (where allowed) tight_cost, and
   /// cells never seen unknown_cost (Solid: every cell it may cross costs 1).
-  /// window: when finite, the field covers only the box round robot and goal grown by it [m],
-  /// cut to the box round the robot grown by it, whose sides cut off hold the octile distance to
-  /// the goal (a way that would leave it is not seen); infinite, the box of every known cell as
-  /// well, cut to kMaxSide cells a side.
+  /// window: when finite, the field covers only the box round robot and goal grown by it [m]
+  /// (a way that would leave it is not seen); infinite, the box of every known cell as well.
+  /// Either is cut to kMaxSide cells a side round the robot, and the sides cut off hold the
+  /// octile distance to the goal's cell.
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
                double window = kInfinity, double unknown_cost = 1.0);
@@ -164,8 +165,8 @@ class GoalField {
   double at(Vec2 p) const;
   /// True when p lies in the box the field covers.
   bool covers(Vec2 p) const;
-  /// True when the box was cut (to kMaxSide cells, or the window's width round the robot) and p
-  /// is within a quarter of its side of a side cut off: time for a field round where it now is.
+  /// True when the box was cut to kMaxSide cells and p is within a quarter of it of a side cut
+  /// off: time for a field round where the robot now is.
   bool near_cut(Vec2 p) const;
 
   /// The bytes the field holds.
