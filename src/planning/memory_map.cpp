@@ -263,11 +263,17 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
   // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
   // hold their octile distance to the goal's cell: the exact grid distance over free ground of
-  // cost 1, so the least any way beyond could cost. (A box round the robot alone, with such
-  // sides, was tried for issue 14.4: it forgets the known ground between robot and goal, and a
-  // robot at a long wall went back and forth until timeout.)
+  // cost 1, so the least any way beyond could cost. When the box must be cut anyway (a goal
+  // far off in a large arena), it is cut to the window's width round the robot (issue 14.4):
+  // the field covers the robot's surroundings, grown while it holds no way, not 768² cells of
+  // mostly unknown ground. A box round the robot alone in every case forgot the known ground
+  // between robot and goal, and a robot at a long wall went back and forth until timeout.
   const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
   max_side_ = kMaxSide;
+  if (std::isfinite(window) && (w_ > kMaxSide || h_ > kMaxSide)) {
+    const double cells = 2.0 * (std::ceil(window / map.resolution()) + kBorder) + 1.0;
+    max_side_ = static_cast<std::int32_t>(std::min(cells, static_cast<double>(kMaxSide)));
+  }
   auto cut = [this](std::int32_t robot_cell, std::int32_t& lo, std::int32_t& size) {
     if (size <= max_side_) return;
     lo = std::clamp(robot_cell - max_side_ / 2, lo, lo + size - max_side_);

@@ -147,8 +147,9 @@ class GoalField {
   /// cells never seen unknown_cost (Solid: every cell it may cross costs 1).
   /// window: when finite, the field covers only the box round robot and goal grown by it [m]
   /// (a way that would leave it is not seen); infinite, the box of every known cell as well.
-  /// Either is cut to kMaxSide cells a side round the robot, and the sides cut off hold the
-  /// octile distance to the goal's cell.
+  /// Either is cut to kMaxSide cells a side round the robot (a finite window's box that needs
+  /// cutting, to the window's width round the robot), and the sides cut off hold the octile
+  /// distance to the goal's cell.
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
                double window = kInfinity, double unknown_cost = 1.0);
@@ -165,8 +166,8 @@ class GoalField {
   double at(Vec2 p) const;
   /// True when p lies in the box the field covers.
   bool covers(Vec2 p) const;
-  /// True when the box was cut to kMaxSide cells and p is within a quarter of it of a side cut
-  /// off: time for a field round where the robot now is.
+  /// True when the box was cut and p is within a quarter of its side of a side cut off: time
+  /// for a field round where the robot now is.
   bool near_cut(Vec2 p) const;
 
   /// The bytes the field holds.
