@@ -56,7 +56,10 @@ void BM_SwarmMemory(benchmark::State& state) {
   state.counters["robots"] = static_cast<double>(robots);
   state.counters["bytes_per_robot"] = static_cast<double>(sim.planner_memory_bytes()) / static_cast<double>(robots);
 }
-BENCHMARK(BM_SwarmMemory)->Arg(1000)->Arg(10000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+// A fixed number of ticks: fields are repaired or made anew every few seconds, not every tick,
+// so a few ticks would not show their cost.
+BENCHMARK(BM_SwarmMemory)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SwarmMemory)->Arg(10000)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same at constant density: the world's side grows with sqrt(robots), so that each robot
 // senses as many robots and discs whatever the swarm size. Scaling here is the implementation's;
