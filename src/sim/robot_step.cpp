@@ -277,7 +277,8 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
                         .scan = laser,
                         .hit_points = a.hit_points,
                         .virtual_obstacles = virtual_obstacles,
-                        .shared_map = board.map_known_by(i)};
+                        .shared_map = board.map_known_by(i),
+                        .swarm_map = board.map_layer()};
   PlanStep step = a.planner->step(obs);
   a.plan_status = step.status;
   a.mode = step.mode;

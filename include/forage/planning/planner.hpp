@@ -53,6 +53,8 @@ class LocalPlanner {
   /// The planner's map of what it has sensed, for a run to record what the robot believed
   /// (forage plot --memory); none for a planner without one.
   virtual const MemoryMap* memory() const { return nullptr; }
+  /// The bytes the planner holds beyond its own object (maps, fields), for the benchmarks.
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 }  // namespace forage

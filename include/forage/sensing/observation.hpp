@@ -59,6 +59,8 @@ struct VirtualObstacle {
 /// One cell of a robot's memory map (planning/memory_map.hpp), as the swarm shares it: the
 /// cell's indices on the arena's grid, what the robot learnt of it (MapFlag bits), who learnt it
 /// and when.
+class MapLayer;
+
 struct MapCell {
   std::int32_t ix = 0;
   std::int32_t iy = 0;
@@ -108,6 +110,10 @@ struct Observation {
 
   /// Whether the sensor is a lidar: the obstacles are then the scan's points.
   bool lidar() const { return !scan.ranges.empty(); }
+  /// When every robot knows everything the swarm maps: the swarm's map as one layer
+  /// (sensing/map_layer.hpp), its own cells among them, up to the last tick; shared_map is then
+  /// empty. Read it beside the robot's own map instead of copying it.
+  const MapLayer* swarm_map = nullptr;
 };
 
 }  // namespace forage

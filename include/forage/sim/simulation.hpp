@@ -55,6 +55,8 @@ class Simulation {
   /// What each robot whose planner has a memory map believes now, in robot order (none for
   /// planners without one): at the end of a run, what it believed then.
   std::vector<RobotMemory> memories() const;
+  /// The bytes every robot's planner holds (LocalPlanner::memory_bytes), summed.
+  std::size_t planner_memory_bytes() const;
 
  private:
   void rebuild_robot_index();
