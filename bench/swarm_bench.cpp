@@ -21,6 +21,18 @@ double peak_rss_bytes() {
   return 1024.0 * static_cast<double>(u.ru_maxrss);
 }
 
+/// Steps sim 20 ticks untimed (past the start, when every robot plans at once), then one tick an
+/// iteration; returns the robot-steps timed.
+std::size_t time_ticks(benchmark::State& state, Simulation& sim, std::size_t robots) {
+  for (int k = 0; k < 20; ++k) sim.step();
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    sim.step();
+    steps += robots;
+  }
+  return steps;
+}
+
 void BM_Swarm(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   const auto discs = static_cast<std::size_t>(state.range(1));
@@ -30,12 +42,7 @@ void BM_Swarm(benchmark::State& state) {
   const auto executor = io::make_parallel_executor(0);
   Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr,
                  {.executor = executor.get(), .record_every = 0});
-  for (int k = 0; k < 20; ++k) sim.step();  // past the start, when every robot plans at once
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    steps += robots;
-  }
+  const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["robots"] = static_cast<double>(robots);
   state.counters["peak_rss_MB"] = peak_rss_bytes() / 1e6;
@@ -61,12 +68,7 @@ void BM_SwarmMemory(benchmark::State& state) {
   const auto executor = io::make_parallel_executor(0);
   Simulation sim(bench::swarm_scenario(robots, 5000, 1000.0, 5, 1.0), nullptr,
                  {.executor = executor.get(), .record_every = 0});
-  for (int k = 0; k < 20; ++k) sim.step();
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    steps += robots;
-  }
+  const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["robots"] = static_cast<double>(robots);
   state.counters["bytes_per_robot"] = static_cast<double>(sim.planner_memory_bytes()) / static_cast<double>(robots);
@@ -85,12 +87,7 @@ void BM_SwarmConstantDensity(benchmark::State& state) {
   const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
   const auto executor = io::make_parallel_executor(0);
   Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr, {.executor = executor.get(), .record_every = 0});
-  for (int k = 0; k < 20; ++k) sim.step();
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    steps += robots;
-  }
+  const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["side_m"] = side;
 }
@@ -106,12 +103,7 @@ void BM_SwarmSerialConstantDensity(benchmark::State& state) {
   const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 10000.0);
   const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
   Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr, {.executor = nullptr, .record_every = 0});
-  for (int k = 0; k < 20; ++k) sim.step();
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    sim.step();
-    steps += robots;
-  }
+  const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["cpu_us_per_robot_step"] = benchmark::Counter(
       static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["side_m"] = side;

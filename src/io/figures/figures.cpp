@@ -657,14 +657,11 @@ void draw_scan(cairo_t* cr, const Page& page, const ScanView& s) {
   cairo_stroke(cr);
 }
 
-void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
+/// A world figure's ground: the page, a faint grey outside the world's bounds (where the aspect
+/// was clamped) and the grid, clipped to the axes. Leaves one cairo_save() to restore.
+void begin_world(cairo_t* cr, const Page& page, const Aabb& b) {
   const Axes& a = page.axes;
-  const double u = page.u;
-  const double scale = a.width / (a.x1 - a.x0);
   page_background(cr);
-
-  // Outside the world's bounds (when the aspect was clamped), a faint grey.
-  const Aabb& b = run.scenario.bounds;
   const Vec2 lo = a.at({b.min.x, b.max.y});
   const Vec2 hi = a.at({b.max.x, b.min.y});
   cairo_save(cr);
@@ -676,6 +673,25 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
   cairo_fill(cr);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   draw_grid(cr, page);
+}
+
+/// Ends what begin_world() began: the restore, the bounds' outline, the axes and the title.
+void end_world(cairo_t* cr, const Page& page, const Aabb& b, const std::string& title) {
+  cairo_restore(cr);
+  const Vec2 lo = page.axes.at({b.min.x, b.max.y});
+  const Vec2 hi = page.axes.at({b.max.x, b.min.y});
+  set_colour(cr, rgb("#999999"));
+  cairo_set_line_width(cr, 1.0 * page.u);
+  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
+  cairo_stroke(cr);
+  draw_frame(cr, page, "x [m]", "y [m]", title);
+}
+
+void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
+  const Axes& a = page.axes;
+  const double u = page.u;
+  const double scale = a.width / (a.x1 - a.x0);
+  begin_world(cr, page, run.scenario.bounds);
 
   bool any_moving = false;
   for (const Obstacle& o : run.scenario.obstacles) {
@@ -741,13 +757,7 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
       draw_text(cr, c.x + 0.7 * r + 2.0 * u, c.y - 0.7 * r - 2.0 * u, n, 11.0 * u, Align::Start, Align::End, true);
     }
   }
-  cairo_restore(cr);
-
-  set_colour(cr, rgb("#999999"));
-  cairo_set_line_width(cr, 1.0 * u);
-  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
-  cairo_stroke(cr);
-  draw_frame(cr, page, "x [m]", "y [m]", title_of(run.scenario));
+  end_world(cr, page, run.scenario.bounds, title_of(run.scenario));
 
   std::vector<LegendRow> keys;
   keys.push_back({"start", [u](cairo_t* c, Vec2 p) { start_marker(c, p, rgb("#bbbbbb"), u); }});
@@ -994,19 +1004,7 @@ std::size_t memory_kind(const MemoryRun& r) {
 void draw_memory(cairo_t* cr, const Page& page, const RunView& run, std::size_t robot, std::span<const MemoryRun> runs) {
   const Axes& a = page.axes;
   const double u = page.u;
-  page_background(cr);
-  const Aabb& b = run.scenario.bounds;
-  const Vec2 lo = a.at({b.min.x, b.max.y});
-  const Vec2 hi = a.at({b.max.x, b.min.y});
-  cairo_save(cr);
-  clip_to_axes(cr, a);
-  set_colour(cr, kOutside);
-  cairo_rectangle(cr, a.left, a.top, a.width, a.height);
-  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-  cairo_fill(cr);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  draw_grid(cr, page);
+  begin_world(cr, page, run.scenario.bounds);
   // One path a kind, lightest first, so the telling cells stay on top where they touch.
   std::array<bool, kMemoryKinds.size()> present{};
   for (std::size_t kind = kMemoryKinds.size(); kind-- > 0;) {
@@ -1043,13 +1041,7 @@ void draw_memory(cairo_t* cr, const Page& page, const RunView& run, std::size_t 
   if (!r.p.empty()) start_marker(cr, a.at(r.p.front()), rgb(robot_colour(r.index)), u);
   goal_marker(cr, a.at(r.goal), u);
   if (r.failed() && !r.p.empty()) failure_marker(cr, a.at(r.p.back()), r.status, u);
-  cairo_restore(cr);
-
-  set_colour(cr, rgb("#999999"));
-  cairo_set_line_width(cr, 1.0 * u);
-  cairo_rectangle(cr, lo.x, lo.y, hi.x - lo.x, hi.y - lo.y);
-  cairo_stroke(cr);
-  draw_frame(cr, page, "x [m]", "y [m]", "memory of " + r.name + " \u00b7 " + title_of(run.scenario));
+  end_world(cr, page, run.scenario.bounds, "memory of " + r.name + " \u00b7 " + title_of(run.scenario));
 
   std::vector<LegendRow> keys;
   for (std::size_t kind = 0; kind < kMemoryKinds.size(); ++kind) {
