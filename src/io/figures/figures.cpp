@@ -1001,6 +1001,18 @@ std::size_t memory_kind(const MemoryRun& r) {
   return 5;
 }
 
+/// A legend's swatch for a memory cell of colour c: a filled square, outlined grey.
+std::function<void(cairo_t*, Vec2)> cell_swatch(Rgb c, double u) {
+  return [u, c](cairo_t* cx, Vec2 p) {
+    set_colour(cx, c);
+    cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
+    cairo_fill_preserve(cx);
+    set_colour(cx, rgb("#999999"));
+    cairo_set_line_width(cx, 0.8 * u);
+    cairo_stroke(cx);
+  };
+}
+
 void draw_memory(cairo_t* cr, const Page& page, const RunView& run, std::size_t robot, std::span<const MemoryRun> runs) {
   const Axes& a = page.axes;
   const double u = page.u;
@@ -1047,23 +1059,9 @@ void draw_memory(cairo_t* cr, const Page& page, const RunView& run, std::size_t 
   for (std::size_t kind = 0; kind < kMemoryKinds.size(); ++kind) {
     if (!present[kind]) continue;
     const Rgb c = kMemoryKinds[kind].colour;
-    keys.push_back({std::string(kMemoryKinds[kind].text), [u, c](cairo_t* cx, Vec2 p) {
-                      set_colour(cx, c);
-                      cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
-                      cairo_fill_preserve(cx);
-                      set_colour(cx, rgb("#999999"));
-                      cairo_set_line_width(cx, 0.8 * u);
-                      cairo_stroke(cx);
-                    }});
+    keys.push_back({std::string(kMemoryKinds[kind].text), cell_swatch(c, u)});
   }
-  keys.push_back({"unknown (free to it)", [u](cairo_t* cx, Vec2 p) {
-                    set_colour(cx, kWhite);
-                    cairo_rectangle(cx, p.x - 8.0 * u, p.y - 7.0 * u, 16.0 * u, 14.0 * u);
-                    cairo_fill_preserve(cx);
-                    set_colour(cx, rgb("#999999"));
-                    cairo_set_line_width(cx, 0.8 * u);
-                    cairo_stroke(cx);
-                  }});
+  keys.push_back({"unknown (free to it)", cell_swatch(kWhite, u)});
   keys.push_back({"true obstacle", [u](cairo_t* cx, Vec2 p) {
                     set_colour(cx, kFail, 0.8);
                     cairo_set_line_width(cx, 1.2 * u);

@@ -534,20 +534,21 @@ std::string run_json(const Scenario& scenario, const Trace& trace) {
     number(j, r.end_time, 4);
     j += ",\"goal\":";
     point(j, r.goal);
-    auto column = [&](const char* key, auto&& value, int decimals) {
+    // One key's array: value() of each of items, to decimals.
+    auto column = [&](const char* key, const auto& items, auto&& value, int decimals) {
       j += ",\"";
       j += key;
       j += "\":[";
-      for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      for (std::size_t k = 0; k < items.size(); ++k) {
         if (k > 0) j += ',';
-        number(j, value(r.samples[k]), decimals);
+        number(j, value(items[k]), decimals);
       }
       j += ']';
     };
-    column("t", [](const Sample& s) { return s.t; }, 6);
-    column("x", [](const Sample& s) { return s.pose.position.x; }, 4);
-    column("y", [](const Sample& s) { return s.pose.position.y; }, 4);
-    column("yaw", [](const Sample& s) { return s.pose.yaw; }, 4);
+    column("t", r.samples, [](const Sample& s) { return s.t; }, 6);
+    column("x", r.samples, [](const Sample& s) { return s.pose.position.x; }, 4);
+    column("y", r.samples, [](const Sample& s) { return s.pose.position.y; }, 4);
+    column("yaw", r.samples, [](const Sample& s) { return s.pose.yaw; }, 4);
     if (!r.scans.empty()) {
       // Under the lidar, the recorded scans, each ray a `step`-th of the sensor's so a scan
       // stays under kViewerRays numbers; a return to 2 decimals, 0 for none or too near.
@@ -559,20 +560,10 @@ std::string run_json(const Scenario& scenario, const Trace& trace) {
       j += ",\"da\":";
       number(j, geometry.angle_increment, 8);
       j += ",\"step\":" + std::to_string(step);
-      auto scan_column = [&](const char* key, auto&& value, int decimals) {
-        j += ",\"";
-        j += key;
-        j += "\":[";
-        for (std::size_t k = 0; k < r.scans.size(); ++k) {
-          if (k > 0) j += ',';
-          number(j, value(r.scans[k]), decimals);
-        }
-        j += ']';
-      };
-      scan_column("t", [](const ScanRecord& s) { return s.t; }, 6);
-      scan_column("x", [](const ScanRecord& s) { return s.pose.position.x; }, 4);
-      scan_column("y", [](const ScanRecord& s) { return s.pose.position.y; }, 4);
-      scan_column("yaw", [](const ScanRecord& s) { return s.pose.yaw; }, 4);
+      column("t", r.scans, [](const ScanRecord& s) { return s.t; }, 6);
+      column("x", r.scans, [](const ScanRecord& s) { return s.pose.position.x; }, 4);
+      column("y", r.scans, [](const ScanRecord& s) { return s.pose.position.y; }, 4);
+      column("yaw", r.scans, [](const ScanRecord& s) { return s.pose.yaw; }, 4);
       j += ",\"r\":[";
       for (std::size_t k = 0; k < r.scans.size(); ++k) {
         if (k > 0) j += ',';
