@@ -29,21 +29,6 @@ double obstacle_cost(double d, const BfoParams& params, double d_max2) {
   return d > 0.0 && d * d > d_max2 ? 0.0 : bfo_obstacle_cost(d, params.h_obstacle, params.w_obstacle);
 }
 
-double obstacle_cost_sum(Vec2 theta, std::span<const SensedObstacle> sensed, std::span<const VirtualObstacle> vos,
-                         const BfoParams& params) {
-  const double d_max2 = kNegligibleExponent / params.w_obstacle;
-  double j = 0.0;
-  for (const SensedObstacle& o : sensed) {
-    // The edges of the bounds limit where the body may go (the safety test) but do not repel:
-    // the thesis's cost knows no arena, and a goal a few metres from an edge would otherwise
-    // sit in the edge's Gaussian, out of the goal's weak reach near its centre.
-    if (o.kind == SensedKind::Boundary) continue;
-    j += obstacle_cost(surface_distance(o, theta), params, d_max2);
-  }
-  for (const VirtualObstacle& v : vos) j += obstacle_cost(distance(theta, v.center) - v.radius, params, d_max2);
-  return j;
-}
-
 double clearance_of(Vec2 p, const Observation& obs) {
   double c = std::numeric_limits<double>::infinity();
   for (const SensedObstacle& o : obs.obstacles) c = std::min(c, surface_distance(o, p));
@@ -51,11 +36,6 @@ double clearance_of(Vec2 p, const Observation& obs) {
 }
 
 }  // namespace
-
-double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
-  return obstacle_cost_sum(theta, obs.obstacles, obs.virtual_obstacles, params) +
-         bfo_goal_cost(theta, obs.goal, params.h_goal, params.w_goal);
-}
 
 std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
   // Rng::uniform, not std::uniform_real_distribution, whose algorithm the standard leaves to
@@ -74,9 +54,10 @@ std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
 
 namespace {
 
-/// bfo_cost at p (points[0]) and at every candidate, in one pass. The discs (sensed circles,
+/// The foraging cost (bfo_cost) at every point, in one pass. The discs (sensed circles,
 /// other robots, virtual obstacles) go to the vector kernel, the rest shape by shape; the sums
-/// may differ from bfo_cost's in the last bits, not more (tests/planning/bfo_test.cpp).
+/// differ from the thesis's formula in the last bits, not more (tests/planning/bfo_test.cpp,
+/// gaussian_kernel_test.cpp).
 void costs_at(std::span<const double> xs, std::span<const double> ys, const Observation& obs,
               const BfoParams& params, std::span<double> out) {
   thread_local simd::Discs discs;
@@ -84,7 +65,10 @@ void costs_at(std::span<const double> xs, std::span<const double> ys, const Obse
   discs.clear();
   others.clear();
   for (const SensedObstacle& o : obs.obstacles) {
-    if (o.kind == SensedKind::Boundary) continue;  // as obstacle_cost_sum: the edges do not repel
+    // The edges of the bounds limit where the body may go (the safety test) but do not repel:
+    // the thesis's cost knows no arena, and a goal a few metres from an edge would otherwise
+    // sit in the edge's Gaussian, out of the goal's weak reach near its centre.
+    if (o.kind == SensedKind::Boundary) continue;
     if (const auto* c = std::get_if<Circle>(o.shape)) {
       discs.add(c->center.x + o.offset.x, c->center.y + o.offset.y, c->radius);
     } else {
@@ -107,6 +91,14 @@ void costs_at(std::span<const double> xs, std::span<const double> ys, const Obse
 }
 
 }  // namespace
+
+double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
+  // The same sums as bfo_score's, so that a candidate's e_J is exactly a difference of these.
+  const double x = theta.x, y = theta.y;
+  double j = 0.0;
+  costs_at({&x, 1}, {&y, 1}, obs, params, {&j, 1});
+  return j;
+}
 
 std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
                                        const BfoParams& params, const Scale& scale) {

@@ -116,7 +116,6 @@ void RobotBodies::rebuild(const Scenario& scenario) {
     last_in_world_.assign(discs.size(), 0);
   }
   double moved = 0.0;
-  double radius = 0.0;
   for (std::size_t i = 0; i < discs.size(); ++i) {
     if (!in_world[i]) {
       last_in_world_[i] = 0;
@@ -126,7 +125,6 @@ void RobotBodies::rebuild(const Scenario& scenario) {
     boxes.push_back(bounding_box(discs[i]));
     const Circle& disc = std::get<Circle>(discs[i]);
     const Vec2 c = disc.center;
-    radius = std::max(radius, disc.radius);
     if (last_in_world_[i]) {
       moved = std::max(moved, distance(c, last_[i]));
     } else {
@@ -140,7 +138,6 @@ void RobotBodies::rebuild(const Scenario& scenario) {
   if (!(moved < std::numeric_limits<double>::infinity())) joined = true;
   drift += moved;
   if (joined) ++epoch;
-  radius_ = radius;
   index = GridIndex(boxes, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius));
 }
 
@@ -162,15 +159,11 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
     const SurfacePoint s = closest_point(boundary[e], p);
     if (s.distance <= range) out.push_back({SensedKind::Boundary, e, &boundary[e], {}, {}, s});
   }
-  // Other robots are moving discs to the sensor.
-  // The packed centres first: most listed robots are beyond range + radius (a hair more, for
-  // the rounding), and the exact test below then needs no load of their shape.
-  const std::vector<Vec2>& centres = bodies.centres();
-  const double reach = (range + bodies.radius()) * (1.0 + 1e-9);
+  // Other robots are moving discs to the sensor: closest_point(bodies.discs[j], p) to the bit,
+  // from the packed centres and radii, without a load of their shapes.
   for (const std::uint32_t j : robots.around(bodies, p, range)) {
-    if (j == i || !bodies.in_world[j] || distance2(centres[j], p) > reach * reach) continue;
-    // closest_point(bodies.discs[j], p) to the bit, from the packed centre and radius.
-    const SurfacePoint s = closest_point_on_circle(centres[j], bodies.radii()[j], p);
+    if (j == i || !bodies.in_world[j]) continue;
+    const SurfacePoint s = closest_point_on_circle(bodies.centres()[j], bodies.radii()[j], p);
     if (s.distance > range) continue;
     out.push_back({SensedKind::Robot, j, &bodies.discs[j], {}, bodies.velocities[j], s});
   }

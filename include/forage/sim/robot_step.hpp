@@ -138,14 +138,11 @@ struct RobotBodies {
   const std::vector<Vec2>& centres() const { return last_; }
   /// The bodies' radii at the last rebuild, by robot.
   const std::vector<double>& radii() const { return radii_; }
-  /// The largest body radius at the last rebuild [m].
-  double radius() const { return radius_; }
 
  private:
   std::vector<Vec2> last_;  // centres at the last rebuild
   std::vector<double> radii_;
   std::vector<std::uint8_t> last_in_world_;
-  double radius_ = 0.0;
 };
 
 /// What robot i at p senses at t: the world's obstacles (the static ones from its neighbour
