@@ -4,6 +4,7 @@
 #include "simd/gaussian.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -35,6 +36,18 @@ double clearance_of(Vec2 p, const Observation& obs) {
   return c;
 }
 
+/// clearance_of(p, obs) >= keep, testing only what could be nearer: a signed distance changes no
+/// faster than the point moves, so an obstacle whose surface is keep + |p - robot| beyond the
+/// robot's centre keeps keep from p (the micrometre covers rounding).
+bool keeps_clear(Vec2 p, const Observation& obs, double keep) {
+  const double reach = distance(p, obs.pose.position);
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (o.surface.distance - reach - 1e-6 >= keep) continue;
+    if (surface_distance(o, p) < keep) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
@@ -54,50 +67,108 @@ std::vector<Vec2> bfo_candidates(Vec2 p, double step, std::size_t n, Rng& rng) {
 
 namespace {
 
-/// The foraging cost (bfo_cost) at every point, in one pass. The discs (sensed circles,
-/// other robots, virtual obstacles) go to the vector kernel, the rest shape by shape; the sums
-/// differ from the thesis's formula in the last bits, not more (tests/planning/bfo_test.cpp,
-/// gaussian_kernel_test.cpp).
-void costs_at(std::span<const double> xs, std::span<const double> ys, const Observation& obs,
-              const BfoParams& params, std::span<double> out) {
-  thread_local simd::Discs discs;
-  thread_local std::vector<const SensedObstacle*> others;
-  discs.clear();
-  others.clear();
-  for (const SensedObstacle& o : obs.obstacles) {
-    // The edges of the bounds limit where the body may go (the safety test) but do not repel:
-    // the thesis's cost knows no arena, and a goal a few metres from an edge would otherwise
-    // sit in the edge's Gaussian, out of the goal's weak reach near its centre.
-    if (o.kind == SensedKind::Boundary) continue;
-    if (const auto* c = std::get_if<Circle>(o.shape)) {
-      discs.add(c->center.x + o.offset.x, c->center.y + o.offset.y, c->radius);
-    } else {
-      others.push_back(&o);
+/// The foraging cost (bfo_cost) of one observation, its terms gathered once and then evaluated
+/// at any points. The discs (sensed circles, other robots, virtual obstacles) go to the vector
+/// kernel, the rest shape by shape; the sums differ from the thesis's formula in the last bits,
+/// not more (tests/planning/bfo_test.cpp, gaussian_kernel_test.cpp). A point's cost does not
+/// depend on the points it is evaluated with (the kernel's lanes are independent), so costs
+/// evaluated in any batches have the same bits. The terms live in the thread's scratch: one
+/// ForagingCost at a time on a thread.
+class ForagingCost {
+ public:
+  ForagingCost(const Observation& obs, const BfoParams& params)
+      : params_(params),
+        d_max2_(kNegligibleExponent / params.w_obstacle),
+        terms_{.h = params.h_obstacle,
+               .w = params.w_obstacle,
+               .cutoff2 = d_max2_,
+               .goal_x = obs.goal.x,
+               .goal_y = obs.goal.y,
+               .h_goal = params.h_goal,
+               .w_goal = params.w_goal} {
+    discs_.clear();
+    others_.clear();
+    for (const SensedObstacle& o : obs.obstacles) {
+      // The edges of the bounds limit where the body may go (the safety test) but do not repel:
+      // the thesis's cost knows no arena, and a goal a few metres from an edge would otherwise
+      // sit in the edge's Gaussian, out of the goal's weak reach near its centre.
+      if (o.kind == SensedKind::Boundary) continue;
+      if (const auto* c = std::get_if<Circle>(o.shape)) {
+        discs_.add(c->center.x + o.offset.x, c->center.y + o.offset.y, c->radius);
+      } else {
+        others_.push_back(&o);
+      }
+    }
+    for (const VirtualObstacle& v : obs.virtual_obstacles) discs_.add(v.center.x, v.center.y, v.radius);
+  }
+  ForagingCost(const ForagingCost&) = delete;
+  ForagingCost& operator=(const ForagingCost&) = delete;
+
+  /// out[k] = J at (xs[k], ys[k]).
+  void operator()(std::span<const double> xs, std::span<const double> ys, std::span<double> out) const {
+    simd::gaussian_costs(xs, ys, discs_, terms_, out);
+    for (const SensedObstacle* o : others_) {
+      for (std::size_t k = 0; k < xs.size(); ++k) {
+        out[k] += obstacle_cost(surface_distance(*o, {xs[k], ys[k]}), params_, d_max2_);
+      }
     }
   }
-  for (const VirtualObstacle& v : obs.virtual_obstacles) discs.add(v.center.x, v.center.y, v.radius);
-  const double d_max2 = kNegligibleExponent / params.w_obstacle;
-  const simd::GaussianTerms terms{.h = params.h_obstacle,
-                                  .w = params.w_obstacle,
-                                  .cutoff2 = d_max2,
-                                  .goal_x = obs.goal.x,
-                                  .goal_y = obs.goal.y,
-                                  .h_goal = params.h_goal,
-                                  .w_goal = params.w_goal};
-  simd::gaussian_costs(xs, ys, discs, terms, out);
-  for (const SensedObstacle* o : others) {
-    for (std::size_t k = 0; k < xs.size(); ++k) out[k] += obstacle_cost(surface_distance(*o, {xs[k], ys[k]}), params, d_max2);
+  double at(Vec2 p) const {
+    double j = 0.0;
+    (*this)({&p.x, 1}, {&p.y, 1}, {&j, 1});
+    return j;
   }
-}
+
+ private:
+  static thread_local simd::Discs discs_;
+  static thread_local std::vector<const SensedObstacle*> others_;
+  const BfoParams& params_;
+  double d_max2_;
+  simd::GaussianTerms terms_;
+};
+thread_local simd::Discs ForagingCost::discs_;
+thread_local std::vector<const SensedObstacle*> ForagingCost::others_;
+
+/// Whether the body may go to a candidate: it keeps the margin there, and all the way to it half
+/// the margin, or at least does not come closer than it is now (a moving obstacle may have come
+/// closer than the margin). The whole segment, not a sample of it: a corner between samples is
+/// where a small margin is lost. Only obstacles within reach of the candidate circle are tested.
+class CandidateSafety {
+ public:
+  CandidateSafety(const Observation& obs, const BfoParams& params, const Scale& scale)
+      : p_(obs.pose.position),
+        keep_(obs.robot_radius + params.margin),
+        keep_mid_(std::min(obs.robot_radius + 0.5 * params.margin, clearance_of(p_, obs))) {
+    near_.clear();
+    for (const SensedObstacle& o : obs.obstacles) {
+      const double extra = moving_allowance(o, scale);
+      if (o.surface.distance < params.step + keep_ + extra) near_.emplace_back(&o, extra);
+    }
+  }
+  CandidateSafety(const CandidateSafety&) = delete;
+  CandidateSafety& operator=(const CandidateSafety&) = delete;
+
+  bool operator()(Vec2 c) const {
+    for (const auto& [o, extra] : near_) {
+      if (surface_distance(*o, c) < keep_ + extra || swept_surface_distance(*o, p_, c) < keep_mid_ + extra) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  static thread_local std::vector<std::pair<const SensedObstacle*, double>> near_;
+  Vec2 p_;
+  double keep_, keep_mid_;
+};
+thread_local std::vector<std::pair<const SensedObstacle*, double>> CandidateSafety::near_;
 
 }  // namespace
 
 double bfo_cost(Vec2 theta, const Observation& obs, const BfoParams& params) {
   // The same sums as bfo_score's, so that a candidate's e_J is exactly a difference of these.
-  const double x = theta.x, y = theta.y;
-  double j = 0.0;
-  costs_at({&x, 1}, {&y, 1}, obs, params, {&j, 1});
-  return j;
+  return ForagingCost(obs, params).at(theta);
 }
 
 std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const Observation& obs,
@@ -114,35 +185,63 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
     xs[k + 1] = candidates[k].x;
     ys[k + 1] = candidates[k].y;
   }
-  costs_at(xs, ys, obs, params, costs);
+  ForagingCost(obs, params)(xs, ys, costs);
   const double j_here = costs[0];
   const double d_here = distance(p, obs.goal);
-  const double keep = obs.robot_radius + params.margin;
-  // All the way to a candidate the body must keep half the margin, or at least not come closer
-  // than it is now (a moving obstacle may have come closer than the margin). The whole segment,
-  // not a sample of it: a corner between samples is where a small margin is lost.
-  const double keep_mid = std::min(obs.robot_radius + 0.5 * params.margin, clearance_of(p, obs));
-  // Only obstacles within reach of the candidate circle can make a candidate unsafe.
-  thread_local std::vector<std::pair<const SensedObstacle*, double>> near;
-  near.clear();
-  for (const SensedObstacle& o : obs.obstacles) {
-    const double extra = moving_allowance(o, scale);
-    if (o.surface.distance < params.step + keep + extra) near.emplace_back(&o, extra);
-  }
+  const CandidateSafety safe(obs, params, scale);
   std::vector<ScoredCandidate> out;
   out.reserve(candidates.size());
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Vec2 c = candidates[k];
-    ScoredCandidate s{c, costs[k + 1] - j_here, distance(c, obs.goal) - d_here, true};
-    for (const auto& [o, extra] : near) {
-      if (surface_distance(*o, c) < keep + extra || swept_surface_distance(*o, p, c) < keep_mid + extra) {
-        s.safe = false;
-        break;
-      }
-    }
-    out.push_back(s);
+    out.push_back({c, costs[k + 1] - j_here, distance(c, obs.goal) - d_here, safe(c)});
   }
   return out;
+}
+
+std::optional<std::size_t> bfo_choose(std::span<const Vec2> candidates, const Observation& obs,
+                                      const BfoParams& params, const Scale& scale) {
+  // The selection rule wants the least e_d among the admissible: so the candidates are taken in
+  // order of e_d (ties by index, as bfo_select breaks them), only those with e_d < 0, and costs
+  // and safety are evaluated a batch at a time until one is admissible. The first admissible
+  // is bfo_select's choice, with the same bits: a point's cost does not depend on its batch.
+  const Vec2 p = obs.pose.position;
+  const double d_here = distance(p, obs.goal);
+  thread_local std::vector<std::pair<double, std::size_t>> order;
+  order.resize(candidates.size());
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    // Without a branch: half the candidates go, at random.
+    order[m] = {distance(candidates[k], obs.goal) - d_here, k};
+    m += order[m].first < 0.0 ? 1 : 0;
+  }
+  order.resize(m);
+  if (order.empty()) return std::nullopt;
+  const ForagingCost cost(obs, params);
+  const double j_here = cost.at(p);
+  std::optional<CandidateSafety> safe;
+  // A batch of 8 (two AVX2 vectors, four SSE2 ones), the 8 least of those left, in order: the
+  // first batch mostly holds the choice, and the rest need not be sorted.
+  constexpr std::size_t kBatch = 8;
+  std::array<double, kBatch> xs{}, ys{}, js{};
+  for (std::size_t b = 0; b < order.size(); b += kBatch) {
+    const std::size_t n = std::min(kBatch, order.size() - b);
+    const auto first = order.begin() + static_cast<std::ptrdiff_t>(b);
+    const auto last = first + static_cast<std::ptrdiff_t>(n);
+    std::nth_element(first, last - 1, order.end());
+    std::sort(first, last);
+    for (std::size_t i = 0; i < n; ++i) {
+      xs[i] = candidates[order[b + i].second].x;
+      ys[i] = candidates[order[b + i].second].y;
+    }
+    cost(std::span(xs).first(n), std::span(ys).first(n), std::span(js).first(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(js[i] - j_here <= 0.0)) continue;
+      if (!safe) safe.emplace(obs, params, scale);
+      const std::size_t k = order[b + i].second;
+      if ((*safe)(candidates[k])) return k;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored) {
@@ -165,10 +264,9 @@ bool blocked_by_moving(const Observation& obs, double step, double margin, const
 std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, const Scale& scale, Rng& rng) {
   const auto candidates =
       bfo_candidates(obs.pose.position, params.step, static_cast<std::size_t>(params.bacteria), rng);
-  const auto scored = bfo_score(candidates, obs, params, scale);
-  const auto best = bfo_select(scored);
+  const auto best = bfo_choose(candidates, obs, params, scale);
   if (!best) return std::nullopt;
-  return scored[*best].point;
+  return candidates[*best];
 }
 
 Forager::Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale)
@@ -200,7 +298,7 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
   const bool ahead =
       target_ && std::abs(wrap_angle(angle_of(*target_ - p) - obs.pose.yaw)) < 0.5 * std::numbers::pi;
   if (target_ && ahead && to_target > 0.5 * params.step && to_target <= 1.5 * params.step &&
-      clearance_of(*target_, obs) >= obs.robot_radius + params.margin) {
+      keeps_clear(*target_, obs, obs.robot_radius + params.margin)) {
     out.target = *target_;
     return out;
   }

@@ -126,9 +126,17 @@ namespace {
 double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double speed, double horizon) {
   constexpr int kSamples = 20;
   const double arrive = distance(p, c) / speed;
+  // The farthest the body gets on the way from where the obstacles' surfaces were measured.
+  const double reach = distance(obs.pose.position, p) + distance(p, c);
   double least = std::numeric_limits<double>::infinity();
   for (const SensedObstacle& o : obs.obstacles) {
     if (!is_moving(o)) continue;
+    // On the way, the body is at most `reach` from the robot's centre and the obstacle has moved
+    // at most |v| horizon: nearer than its surface now less both, it cannot come (a signed distance
+    // changes no faster than the point moves). When that is no less than the least so far, it
+    // cannot change the least (the micrometre covers rounding).
+    const double bound = o.surface.distance - reach - norm(o.velocity) * horizon - obs.robot_radius;
+    if (bound - 1e-6 >= least) continue;
     for (int k = 0; k <= kSamples; ++k) {
       const double t = horizon * k / kSamples;
       const Vec2 q = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;

@@ -24,15 +24,23 @@ std::uint64_t cell_key(std::int32_t ix, std::int32_t iy) {
 /// the robot off walls it passes, not so much that it swerves round every obstacle it senses.
 constexpr double kFieldRepulsion = 0.3;
 
-/// How far the body's centre can go from p along the unit direction dir, in strides of half a
+/// How far the body's centre can go from the robot along the unit direction dir, in strides of half a
 /// radius up to max, keeping keep from every sensed obstacle (other robots only when robots is set).
-double free_run(const Observation& obs, Vec2 p, Vec2 dir, double max, double keep, bool robots) {
+double free_run(const Observation& obs, Vec2 dir, double max, double keep, bool robots) {
+  const Vec2 p = obs.pose.position;
+  // Only what lies within max + keep of the robot can come within keep of the line: a signed
+  // distance changes no faster than the point moves (the micrometre covers rounding).
+  thread_local std::vector<const SensedObstacle*> near;
+  near.clear();
+  for (const SensedObstacle& o : obs.obstacles) {
+    if ((robots || o.kind != SensedKind::Robot) && o.surface.distance < max + keep + 1e-6) near.push_back(&o);
+  }
   const double stride = 0.5 * obs.robot_radius;  // [m]
   double run = 0.0;
   while (run + stride <= max) {
     const Vec2 q = p + dir * (run + stride);
-    for (const SensedObstacle& o : obs.obstacles) {
-      if ((robots || o.kind != SensedKind::Robot) && surface_distance(o, q) < keep) return run;
+    for (const SensedObstacle* o : near) {
+      if (surface_distance(*o, q) < keep) return run;
     }
     run += stride;
   }
@@ -226,7 +234,7 @@ Vec2 free_space_escape(const Observation& obs, double dis, double margin) {
   double best_away = -2.0;
   for (int k = 0; k < kDirections; ++k) {
     const Vec2 dir = from_angle(2.0 * 3.14159265358979323846 * k / kDirections);
-    const double length = free_run(obs, p, dir, dis, keep, true);
+    const double length = free_run(obs, dir, dis, keep, true);
     // The longest free ray; among equally long ones, the one that points most away from the
     // goal, the way the robot would have come.
     const double away = -dot(dir, to_goal);
@@ -360,7 +368,7 @@ double SwbfoPlanner::stopping_speed(const Observation& obs) const {
   // speed is always allowed, to creep past what stands close beside its heading.
   const Scale& s = context_.scale;
   const double run =
-      free_run(obs, obs.pose.position, from_angle(obs.pose.yaw), 3.0 * s.body(), 1.2 * obs.robot_radius, false);
+      free_run(obs, from_angle(obs.pose.yaw), 3.0 * s.body(), 1.2 * obs.robot_radius, false);
   return std::max(0.1 * s.max_speed, std::sqrt(2.0 * s.max_accel * std::max(run - 0.5 * s.radius, 0.0)));
 }
 

@@ -93,6 +93,56 @@ TEST(Bfo, SelectsTheAdmissibleCandidateClosestToTheGoal) {
   EXPECT_EQ(bfo_select(std::span(s).subspan(2)), std::nullopt);
 }
 
+TEST(Bfo, ChoosingInOrderOfProgressPicksWhatSelectingAmongAllScoresPicks) {
+  // bfo_choose scores only until the first admissible candidate in order of e_d: it must pick
+  // the very index bfo_select picks from every candidate's score, on cluttered observations
+  // with discs, a wall, robots that move and virtual obstacles, and when nothing is admissible.
+  Rng rng(7);
+  int chosen = 0, none = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 p{10.0 * rng.uniform(), 10.0 * rng.uniform()};
+    const Vec2 goal{-20.0 + 60.0 * rng.uniform(), -20.0 + 60.0 * rng.uniform()};
+    std::vector<Shape> shapes;
+    const int discs = static_cast<int>(30 * rng.uniform());
+    for (int i = 0; i < discs; ++i) {
+      shapes.emplace_back(Circle{{p.x - 6.0 + 12.0 * rng.uniform(), p.y - 6.0 + 12.0 * rng.uniform()},
+                                 0.2 + 1.5 * rng.uniform()});
+    }
+    shapes.emplace_back(Wall{{{p.x - 3.0, p.y + 1.0 + 2.0 * rng.uniform()}, {p.x + 3.0, p.y + 1.5}}, 0.3});
+    std::vector<SensedObstacle> sensed(shapes.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      sensed[i].shape = &shapes[i];
+      sensed[i].id = static_cast<std::uint32_t>(i);
+      if (i % 3 == 1) {
+        sensed[i].kind = SensedKind::Robot;
+        sensed[i].velocity = {rng.uniform() - 0.5, rng.uniform() - 0.5};
+      }
+      sensed[i].surface = closest_point(shapes[i], p);
+    }
+    std::vector<VirtualObstacle> vos;
+    for (int i = 0; i < trial % 4; ++i) {
+      vos.push_back({.center = {p.x - 4.0 + 8.0 * rng.uniform(), p.y - 4.0 + 8.0 * rng.uniform()}, .radius = 1.0});
+    }
+    Observation obs;
+    obs.pose = {p, 0.0};
+    obs.goal = goal;
+    obs.obstacles = sensed;
+    obs.virtual_obstacles = vos;
+    BfoParams params;
+    params.h_obstacle = 0.5 + 2.0 * rng.uniform();
+    params.w_obstacle = 0.05 + 2.0 * rng.uniform();
+    params.h_goal = 1.0 + 5.0 * rng.uniform();
+    params.w_goal = 1e-4 + 1e-2 * rng.uniform();
+    const auto cands = bfo_candidates(p, params.step, 100, rng);
+    const auto expected = bfo_select(bfo_score(cands, obs, params, Scale{}));
+    ASSERT_EQ(bfo_choose(cands, obs, params, Scale{}), expected) << "trial " << trial;
+    (expected ? chosen : none) += 1;
+  }
+  // Both outcomes were exercised.
+  EXPECT_GT(chosen, 200);
+  EXPECT_GT(none, 100);
+}
+
 TEST(Bfo, NeverChoosesACandidateThatBringsTheBodyIntoAnObstacle) {
   // The goal is straight through a disc 1.2 m ahead: the candidates towards it are unsafe.
   OneDisc w({0.0, 0.0}, {0.0, 50.0}, Circle{{0.0, 2.7}, 1.0});

@@ -91,6 +91,11 @@ std::vector<ScoredCandidate> bfo_score(std::span<const Vec2> candidates, const O
 /// has the smallest e_d; none when no candidate is admissible.
 std::optional<std::size_t> bfo_select(std::span<const ScoredCandidate> scored);
 
+/// bfo_select(bfo_score(candidates, ...)), the same index, for a fraction of the work: the
+/// candidates are scored in order of e_d, and only until the first admissible one.
+std::optional<std::size_t> bfo_choose(std::span<const Vec2> candidates, const Observation& obs,
+                                      const BfoParams& params, const Scale& scale);
+
 /// True when a sensed moving obstacle (another robot, say) is within reach of the candidate
 /// circle, or a body diameter beyond it: then an empty plan may only mean "wait".
 bool blocked_by_moving(const Observation& obs, double step, double margin, const Scale& scale);
