@@ -122,8 +122,10 @@ void StepGuard::apply(const Observation& obs, PlanStep& out) {
 namespace {
 
 /// The least clearance over [0, horizon] of a body that drives from p straight to c at speed,
-/// then stands, to the moving obstacles, each moved on at its velocity.
-double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double speed, double horizon) {
+/// then stands, to the moving obstacles, each moved on at its velocity. Once it is at most
+/// floor, some value at most floor: the caller wants only more.
+double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double speed, double horizon,
+                               double floor = -std::numeric_limits<double>::infinity()) {
   constexpr int kSamples = 20;
   const double arrive = distance(p, c) / speed;
   // The farthest the body gets on the way from where the obstacles' surfaces were measured.
@@ -141,6 +143,7 @@ double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double sp
       const double t = horizon * k / kSamples;
       const Vec2 q = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;
       least = std::min(least, surface_distance(o, q - o.velocity * t) - obs.robot_radius);
+      if (least <= floor) return least;
     }
   }
   return least;
@@ -160,17 +163,24 @@ std::optional<Vec2> evade(const Observation& obs, double step, double keep, cons
   constexpr int kDirections = 36;
   std::optional<Vec2> best;
   double best_clearance = staying;
+  // The static obstacles a step can come within keep of: a signed distance changes no faster
+  // than the point moves (the micrometre covers rounding).
+  thread_local std::vector<const SensedObstacle*> statics;
+  statics.clear();
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (!is_moving(o) && o.surface.distance - step - 1e-6 < obs.robot_radius + keep) statics.push_back(&o);
+  }
   for (int k = 0; k < kDirections; ++k) {
     const Vec2 c = p + from_angle(2.0 * 3.14159265358979323846 * k / kDirections) * step;
     bool safe = true;
-    for (const SensedObstacle& o : obs.obstacles) {
-      if (!is_moving(o) && swept_surface_distance(o, p, c) < obs.robot_radius + keep) {
+    for (const SensedObstacle* o : statics) {
+      if (swept_surface_distance(*o, p, c) < obs.robot_radius + keep) {
         safe = false;
         break;
       }
     }
     if (!safe) continue;
-    const double clearance = moving_clearance_on_way(obs, p, c, scale.max_speed, horizon);
+    const double clearance = moving_clearance_on_way(obs, p, c, scale.max_speed, horizon, best_clearance + 1e-9);
     if (clearance > best_clearance + 1e-9) {
       best = c;
       best_clearance = clearance;

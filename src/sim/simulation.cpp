@@ -76,18 +76,21 @@ bool Simulation::step() {
   ++tick_;
   const double t_prev = t_;
   t_ = static_cast<double>(tick_) * dt;
+  double largest_step = 0.0;
   for (std::uint32_t i : running) {
-    if (agents_[i].moved) bodies_.discs[i] = Circle{agents_[i].state.pose.position, r};
+    if (!agents_[i].moved) continue;
+    bodies_.discs[i] = Circle{agents_[i].state.pose.position, r};
+    largest_step = std::max(largest_step, distance(agents_[i].state.pose.position, bodies_.centres()[i]));
   }
-  // ...and against each other: a pair of bodies that overlap has collided.
-  std::vector<Aabb> boxes;
-  boxes.reserve(running.size());
-  for (std::uint32_t i : running) boxes.push_back(bounding_box(bodies_.discs[i]));
-  const GridIndex moved_index(boxes, std::max(4.0 * r, 1.0));
+  // ...and against each other: a pair of bodies that overlap has collided. The robots' index
+  // still holds the bodies where they were at t, each since moved by at most largest_step: a
+  // body that overlaps robot i's now was within that much more of it then.
+  const double grow = 1.000001 * (r + largest_step);  // and rounding
   for_each_index(options_.executor, running.size(), [&](std::size_t k) {
     thread_local std::vector<std::uint32_t> near;
     const std::uint32_t i = running[k];
-    moved_index.query(boxes[k], near);
+    const Vec2 c = agents_[i].state.pose.position;
+    bodies_.index.query({{c.x - grow, c.y - grow}, {c.x + grow, c.y + grow}}, near);
     for (std::uint32_t m : near) {
       const std::uint32_t j = running[m];
       if (j != i && bodies_overlap(agents_[i].state.pose.position, agents_[j].state.pose.position, r)) {

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "forage/planning/registry.hpp"
+#include "forage/planning/rng.hpp"
 #include "forage/sim/simulation.hpp"
 #include "test_support.hpp"
 
@@ -73,6 +76,62 @@ TEST(Registry, ARegisteredPlannerIsListedDescribedAndRun) {
   const Trace& trace = sim.run();
   ASSERT_EQ(trace.robots.size(), 1u);
   EXPECT_EQ(trace.robots[0].status, RobotStatus::Reached);
+}
+
+TEST(RobotCollisions, BlindRobotsThatMeetAreEachCollidedAndNoOverlapGoesUnseen) {
+  // Robots that drive straight at their goals, blind to each other, across one field: every
+  // pair that meets must be caught the tick its bodies overlap (both stop there, collided), and
+  // no two robots still running may overlap at any recorded tick.
+  register_straight_once();
+  Scenario s = test::with_planner(test::thesis("s1-one-static"), "test-straight", 1);
+  s.obstacles.clear();
+  s.robots.clear();
+  s.sim.max_time = 60.0;
+  Rng rng(11);
+  const double r = s.robot.radius;
+  const Vec2 lo = s.bounds.min + Vec2{5.0, 5.0}, hi = lo + Vec2{40.0, 40.0};
+  auto at = [&](double u, double v) { return Vec2{lo.x + u * (hi.x - lo.x), lo.y + v * (hi.y - lo.y)}; };
+  while (s.robots.size() < 80) {
+    const Vec2 start = at(rng.uniform(), rng.uniform());
+    bool apart = true;
+    for (const RobotSpec& o : s.robots) apart = apart && distance(o.start, start) > 3.0 * r;
+    if (!apart) continue;
+    s.robots.push_back({.name = "r" + std::to_string(s.robots.size()), .start = start,
+                        .goal = at(rng.uniform(), rng.uniform())});
+  }
+  validate(s);
+  Simulation sim(s, nullptr, {.record_every = 1});
+  const Trace& trace = sim.run();
+  const auto& robots = trace.robots;
+  int collided = 0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].status != RobotStatus::Collided) continue;
+    ++collided;
+    const Vec2 end = robots[i].samples.back().pose.position;
+    bool partner = false;
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+      partner = partner || (j != i && robots[j].status == RobotStatus::Collided &&
+                            robots[j].end_time == robots[i].end_time &&
+                            distance(robots[j].samples.back().pose.position, end) < 2.0 * r);
+    }
+    EXPECT_TRUE(partner) << robots[i].name << " collided with no robot";
+  }
+  EXPECT_GE(collided, 10);
+  // Every recorded tick: no two robots that were still running then overlap.
+  std::map<double, std::vector<std::pair<std::size_t, Vec2>>> by_time;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    for (const Sample& x : robots[i].samples) {
+      if (x.t < robots[i].end_time) by_time[x.t].emplace_back(i, x.pose.position);
+    }
+  }
+  for (const auto& [t, bodies] : by_time) {
+    for (std::size_t a = 0; a < bodies.size(); ++a) {
+      for (std::size_t b = a + 1; b < bodies.size(); ++b) {
+        ASSERT_GE(distance(bodies[a].second, bodies[b].second), 2.0 * r)
+            << robots[bodies[a].first].name << " and " << robots[bodies[b].first].name << " overlap at t = " << t;
+      }
+    }
+  }
 }
 
 TEST(Registry, RefusesADuplicateOrMalformedName) {
