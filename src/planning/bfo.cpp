@@ -206,39 +206,70 @@ std::optional<std::size_t> bfo_choose(std::span<const Vec2> candidates, const Ob
   // is bfo_select's choice, with the same bits: a point's cost does not depend on its batch.
   const Vec2 p = obs.pose.position;
   const double d_here = distance(p, obs.goal);
-  thread_local std::vector<std::pair<double, std::size_t>> order;
-  order.resize(candidates.size());
-  std::size_t m = 0;
+  using Item = std::pair<double, std::size_t>;
+  thread_local std::vector<double> e_d;
+  e_d.resize(candidates.size());
+  double least = 0.0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    // Without a branch: half the candidates go, at random.
-    order[m] = {distance(candidates[k], obs.goal) - d_here, k};
-    m += order[m].first < 0.0 ? 1 : 0;
+    e_d[k] = distance(candidates[k], obs.goal) - d_here;
+    least = std::min(least, e_d[k]);
   }
-  order.resize(m);
-  if (order.empty()) return std::nullopt;
+  // The order is needed only as far as the first admissible, mostly among the best few: the
+  // candidates within about 23 degrees of the best direction (for a far goal; e_d <= 0.92 of
+  // the least) are sorted first, the rest a batch at a time when they are reached. Without
+  // branches: half the candidates go, at random.
+  const double band = 0.92 * least;
+  thread_local std::vector<Item> front, rest;
+  front.resize(candidates.size());
+  rest.resize(candidates.size());
+  std::size_t f = 0, r = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const bool progress = e_d[k] < 0.0, in_band = e_d[k] <= band;
+    front[f] = {e_d[k], k};
+    rest[r] = {e_d[k], k};
+    f += progress && in_band ? 1 : 0;
+    r += progress && !in_band ? 1 : 0;
+  }
+  if (f + r == 0) return std::nullopt;
+  std::sort(front.begin(), front.begin() + static_cast<std::ptrdiff_t>(f));
+  std::size_t rest_sorted = 0;
+  auto item = [&](std::size_t pos) -> const Item& {
+    if (pos < f) return front[pos];
+    const std::size_t i = pos - f;
+    if (i == rest_sorted) {
+      // The next 8 least of the rest, in order.
+      const auto first = rest.begin() + static_cast<std::ptrdiff_t>(i);
+      const auto end = rest.begin() + static_cast<std::ptrdiff_t>(r);
+      const auto last = first + static_cast<std::ptrdiff_t>(std::min<std::size_t>(8, r - i));
+      std::nth_element(first, last - 1, end);
+      std::sort(first, last);
+      rest_sorted = static_cast<std::size_t>(last - rest.begin());
+    }
+    return rest[i];
+  };
   const ForagingCost cost(obs, params);
-  const double j_here = cost.at(p);
   std::optional<CandidateSafety> safe;
-  // A batch of 8 (two AVX2 vectors, four SSE2 ones), the 8 least of those left, in order: the
-  // first batch mostly holds the choice, and the rest need not be sorted.
+  // Batches of 8 points (two AVX2 vectors, four SSE2 ones); the first begins with the robot's.
   constexpr std::size_t kBatch = 8;
   std::array<double, kBatch> xs{}, ys{}, js{};
-  for (std::size_t b = 0; b < order.size(); b += kBatch) {
-    const std::size_t n = std::min(kBatch, order.size() - b);
-    const auto first = order.begin() + static_cast<std::ptrdiff_t>(b);
-    const auto last = first + static_cast<std::ptrdiff_t>(n);
-    std::nth_element(first, last - 1, order.end());
-    std::sort(first, last);
-    for (std::size_t i = 0; i < n; ++i) {
-      xs[i] = candidates[order[b + i].second].x;
-      ys[i] = candidates[order[b + i].second].y;
+  std::array<std::size_t, kBatch> index{};
+  double j_here = 0.0;
+  for (std::size_t pos = 0; pos < f + r;) {
+    const std::size_t first = pos == 0 ? 1 : 0;
+    xs[0] = p.x;
+    ys[0] = p.y;
+    std::size_t n = first;
+    for (; n < kBatch && pos < f + r; ++n, ++pos) {
+      index[n] = item(pos).second;
+      xs[n] = candidates[index[n]].x;
+      ys[n] = candidates[index[n]].y;
     }
     cost(std::span(xs).first(n), std::span(ys).first(n), std::span(js).first(n));
-    for (std::size_t i = 0; i < n; ++i) {
+    if (first == 1) j_here = js[0];
+    for (std::size_t i = first; i < n; ++i) {
       if (!(js[i] - j_here <= 0.0)) continue;
       if (!safe) safe.emplace(obs, params, scale);
-      const std::size_t k = order[b + i].second;
-      if ((*safe)(candidates[k])) return k;
+      if ((*safe)(candidates[index[i]])) return index[i];
     }
   }
   return std::nullopt;

@@ -58,10 +58,46 @@ double guard_horizon(const Scale& scale) { return scale.max_speed / scale.max_ac
 /// What a drive keeps: the least of its clearance over the horizon and of its clearance when
 /// it brakes after one tick. The second makes braking a safe way out at the next tick, so that
 /// the guard never lets the robot into a state from which no command is safe.
+/// It is predicted_drive(..., ticks, false) and predicted_drive(..., 1, true) in one pass, with
+/// the same bits: both begin with the same tick of tracking, predicted once.
 double drive_clearance(const Observation& obs, Vec2 target, double max_speed, const Scale& scale) {
   const int ticks = std::max(1, static_cast<int>(std::ceil(guard_horizon(scale) / scale.dt)));
-  return std::min(predicted_drive(obs, target, max_speed, scale, ticks, false),
-                  predicted_drive(obs, target, max_speed, scale, 1, true));
+  const int brake_ticks = static_cast<int>(std::ceil(scale.max_speed / scale.max_accel / scale.dt)) + 1;
+  thread_local std::vector<const SensedObstacle*> near_drive, near_brake;
+  near_obstacles(obs, scale, ticks * scale.dt, near_drive);
+  near_obstacles(obs, scale, (1 + brake_ticks) * scale.dt, near_brake);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (near_drive.empty() && near_brake.empty()) return kInf;
+  const RobotParams robot = robot_of(scale);
+  const TrackingParams tracking = TrackingParams::for_robot(robot);
+  auto least_at = [&](const std::vector<const SensedObstacle*>& near, const DiffDriveState& state, double t,
+                      double& least) {
+    for (const SensedObstacle* o : near) {
+      const Vec2 q = state.pose.position - o->velocity * t;  // in the obstacle's frame at the observation
+      least = std::min(least, surface_distance(*o, q) - obs.robot_radius);
+    }
+  };
+  const DiffDriveState start{obs.pose, obs.wheel_speeds.x, obs.wheel_speeds.y};
+  const DiffDriveState first = integrate(start, track(start, target, max_speed, robot, tracking), robot, scale.dt);
+  double drive = kInf, brake = kInf;
+  if (!near_drive.empty()) {
+    DiffDriveState state = first;
+    least_at(near_drive, state, scale.dt, drive);
+    for (int k = 2; k <= ticks; ++k) {
+      state = integrate(state, track(state, target, max_speed, robot, tracking), robot, scale.dt);
+      least_at(near_drive, state, k * scale.dt, drive);
+    }
+  }
+  if (!near_brake.empty()) {
+    DiffDriveState state = first;
+    least_at(near_brake, state, scale.dt, brake);
+    for (int k = 2; k <= 1 + brake_ticks; ++k) {
+      state = integrate(state, WheelCommand{}, robot, scale.dt);
+      least_at(near_brake, state, k * scale.dt, brake);
+      if (state.v_left == 0.0 && state.v_right == 0.0) break;
+    }
+  }
+  return std::min(drive, brake);
 }
 
 }  // namespace
@@ -80,12 +116,14 @@ Guard guarded_speed(const Observation& obs, Vec2 target, double max_speed, const
   const double wanted = std::min(keep, now);
   // When no cap keeps `wanted`, the robot brakes, which the last tick's check made safe; if it
   // is not (something new came into view), the least bad of braking and the caps is taken.
+  // Braking's clearance is wanted only when the first cap does not keep `wanted`.
   Guard best{0.0, true, false};
-  double best_clearance = predicted_drive(obs, obs.pose.position, 0.0, scale, 0, true);
+  double best_clearance = 0.0;
   double cap = std::min(max_speed, scale.max_speed);
   for (int k = 0; k < 5; ++k, cap *= 0.5) {
     const double c = drive_clearance(obs, target, cap, scale);
     if (c >= wanted) return {cap, false};
+    if (k == 0) best_clearance = predicted_drive(obs, obs.pose.position, 0.0, scale, 0, true);
     if (c > best_clearance) best = {cap, false, false}, best_clearance = c;
   }
   // A turn on the spot keeps the body where it is, but only once the wheels have braked the
