@@ -161,9 +161,11 @@ namespace {
 
 /// The least clearance over [0, horizon] of a body that drives from p straight to c at speed,
 /// then stands, to the moving obstacles, each moved on at its velocity. Once it is at most
-/// floor, some value at most floor: the caller wants only more.
+/// floor, some value at most floor: the caller wants only more. At least ceiling, some value at
+/// least ceiling: the caller wants to know only that.
 double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double speed, double horizon,
-                               double floor = -std::numeric_limits<double>::infinity()) {
+                               double floor = -std::numeric_limits<double>::infinity(),
+                               double ceiling = std::numeric_limits<double>::infinity()) {
   constexpr int kSamples = 20;
   const double arrive = distance(p, c) / speed;
   // The farthest the body gets on the way from where the obstacles' surfaces were measured.
@@ -173,10 +175,10 @@ double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double sp
     if (!is_moving(o)) continue;
     // On the way, the body is at most `reach` from the robot's centre and the obstacle has moved
     // at most |v| horizon: nearer than its surface now less both, it cannot come (a signed distance
-    // changes no faster than the point moves). When that is no less than the least so far, it
-    // cannot change the least (the micrometre covers rounding).
+    // changes no faster than the point moves). When that is no less than the least so far (or
+    // the ceiling), it cannot change the least below it (the micrometre covers rounding).
     const double bound = o.surface.distance - reach - norm(o.velocity) * horizon - obs.robot_radius;
-    if (bound - 1e-6 >= least) continue;
+    if (bound - 1e-6 >= std::min(least, ceiling)) continue;
     for (int k = 0; k <= kSamples; ++k) {
       const double t = horizon * k / kSamples;
       const Vec2 q = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;
@@ -193,10 +195,19 @@ double moving_threat(const Observation& obs, Vec2 p, double horizon) {
   return moving_clearance_on_way(obs, p, p, 1.0, horizon);
 }
 
+namespace {
+
+/// moving_threat() where it is below keep; at least keep where it is not.
+double moving_threat_below(const Observation& obs, Vec2 p, double horizon, double keep) {
+  return moving_clearance_on_way(obs, p, p, 1.0, horizon, -std::numeric_limits<double>::infinity(), keep);
+}
+
+}  // namespace
+
 std::optional<Vec2> evade(const Observation& obs, double step, double keep, const Scale& scale) {
   const double horizon = 10.0 * scale.body_time();
   const Vec2 p = obs.pose.position;
-  const double staying = moving_threat(obs, p, horizon);
+  const double staying = moving_threat_below(obs, p, horizon, keep);
   if (staying >= keep) return std::nullopt;
   constexpr int kDirections = 36;
   std::optional<Vec2> best;
