@@ -327,8 +327,8 @@ RobotStatus tick_outcome(const RobotAgent& a, const Scenario& scenario, double t
   return RobotStatus::Running;
 }
 
-void record_tick(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& scenario, const World& world, double t,
-                 double t_prev, std::uint64_t tick, std::size_t every) {
+void record_outcome(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& scenario, const World& world,
+                    double t, double t_prev, std::uint64_t tick, std::size_t every) {
   RobotTrace& rt = trace.robots[i];
   rt.min_clearance = std::min(rt.min_clearance, a.clearance_at_t);
   if (a.local_minimum) ++rt.local_minima;
@@ -351,12 +351,21 @@ void record_tick(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& s
     }
   }
   rt.status = a.status;
+}
+
+void record_virtual_obstacles(RobotAgent& a, std::uint32_t i, Trace& trace, double t) {
   for (VirtualObstacle& vo : a.proposed) {
     vo.robot = i;
     vo.t = t;
     trace.virtual_obstacles.push_back(vo);
-    ++rt.virtual_obstacles;
+    ++trace.robots[i].virtual_obstacles;
   }
+}
+
+void record_tick(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& scenario, const World& world, double t,
+                 double t_prev, std::uint64_t tick, std::size_t every) {
+  record_outcome(a, i, trace, scenario, world, t, t_prev, tick, every);
+  record_virtual_obstacles(a, i, trace, t);
 }
 
 }  // namespace forage

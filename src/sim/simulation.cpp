@@ -52,10 +52,10 @@ std::size_t Simulation::planner_memory_bytes() const {
 }
 
 void Simulation::rebuild_robot_index() {
-  for (std::size_t i = 0; i < agents_.size(); ++i) {
+  for_each_index(options_.executor, agents_.size(), [&](std::size_t i) {
     bodies_.in_world[i] = agents_[i].status == RobotStatus::Running ? 1 : 0;
     bodies_.velocities[i] = agents_[i].velocity();
-  }
+  });
   bodies_.rebuild(scenario_);
 }
 
@@ -99,23 +99,25 @@ bool Simulation::step() {
     }
   });
 
-  // Outcomes, samples and virtual obstacles, in robot order.
+  // Outcomes and samples, each robot's own.
   const bool keep_scans = options_.scan_every != 0 && scenario_.sensor.model == SensorModel::Lidar;
-  for (std::uint32_t i : running) {
+  for_each_index(options_.executor, running.size(), [&](std::size_t k) {
+    const std::uint32_t i = running[k];
     RobotAgent& a = agents_[i];
-    record_tick(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
+    record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
     // The scan this tick was planned from, cast at t_prev: on the period from t = 0, and the
     // robot's last.
     if (keep_scans && ((tick_ - 1) % options_.scan_every == 0 || a.status != RobotStatus::Running)) {
       trace_.robots[i].scans.push_back({t_prev, a.scan_pose, std::vector<float>(a.ranges.begin(), a.ranges.end())});
     }
-  }
-  // Virtual obstacles join the board in robot order; the communication model then delivers
-  // what it can at t.
+  });
+  // Virtual obstacles join the trace and the board in robot order; the communication model
+  // then delivers what it can at t.
   std::vector<Vec2> positions(agents_.size());
   std::vector<std::uint8_t> in_world(agents_.size(), 0);
   for (std::uint32_t i : running) {
     RobotAgent& a = agents_[i];
+    record_virtual_obstacles(a, i, trace_, t_);
     board_->publish(a.proposed);
     a.proposed.clear();
     for (MapCell& c : a.mapped) {

@@ -176,7 +176,8 @@ void GridIndex::query(const Aabb& q, std::vector<std::uint32_t>& out) const {
   }
   for (const std::uint32_t i : overflow_)
     if (overlaps(boxes_[i], q)) out.push_back(i);
-  std::sort(out.begin(), out.end());
+  // One cell's items are in item order already: most small queries need no sort.
+  if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
 }
 
 }  // namespace forage

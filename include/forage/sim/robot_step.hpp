@@ -181,5 +181,11 @@ RobotStatus tick_outcome(const RobotAgent& a, const Scenario& scenario, double t
 /// with i and t and added to trace.virtual_obstacles.
 void record_tick(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& scenario, const World& world, double t,
                  double t_prev, std::uint64_t tick, std::size_t every);
+/// record_tick in two parts. The first writes robot i's status and trace.robots[i] only, so
+/// robots may be recorded in parallel; the second appends to trace.virtual_obstacles, in robot
+/// order.
+void record_outcome(RobotAgent& a, std::uint32_t i, Trace& trace, const Scenario& scenario, const World& world,
+                    double t, double t_prev, std::uint64_t tick, std::size_t every);
+void record_virtual_obstacles(RobotAgent& a, std::uint32_t i, Trace& trace, double t);
 
 }  // namespace forage
