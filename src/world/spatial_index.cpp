@@ -151,11 +151,11 @@ void GridIndex::query(const Aabb& q, std::vector<std::uint32_t>& out) const {
         for (std::int64_t cx = x0; cx <= x1; ++cx) {
           const std::int64_t c = cell_key(cx, cy);
           for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            // overlaps(box, q), from the cell-ordered arrays.
-            if (!(cell_lo_x_[k] <= q.max.x && q.min.x <= cell_hi_x_[k] && cell_lo_y_[k] <= q.max.y &&
-                  q.min.y <= cell_hi_y_[k])) {
-              continue;
-            }
+            // overlaps(box, q), from the cell-ordered arrays: the four tests in one branch, not
+            // four a random layout would mispredict.
+            const bool overlap = (cell_lo_x_[k] <= q.max.x) & (q.min.x <= cell_hi_x_[k]) &
+                                 (cell_lo_y_[k] <= q.max.y) & (q.min.y <= cell_hi_y_[k]);
+            if (!overlap) continue;
             const std::uint32_t i = cell_items_[k];
             // An item in one cell only is met once; no need for the test below (a hot path).
             if (cell_single_[k]) {
