@@ -30,6 +30,27 @@ const std::vector<Vec2> kL = {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
 // A U opening upwards: a 3 x 3 square with the slot [1, 2] x [1, 3] cut out.
 const std::vector<Vec2> kU = {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
 
+TEST(WrapAngle, IsTheRemainderFormulaToTheBitWithItsFastPath) {
+  // wrap_angle returns angles already in (-pi, pi] untouched; that must be exactly what
+  // remainder() gives them, at the edges too, and every other angle goes through remainder().
+  constexpr double kPi = 3.14159265358979323846;
+  auto reference = [&](double a) {
+    a = std::remainder(a, 2.0 * kPi);
+    return a <= -kPi ? a + 2.0 * kPi : a;
+  };
+  std::vector<double> angles = {0.0, -0.0, kPi, -kPi, std::nextafter(kPi, 0.0), std::nextafter(-kPi, 0.0),
+                                std::nextafter(kPi, 4.0), std::nextafter(-kPi, -4.0), 2.0 * kPi, -2.0 * kPi,
+                                3.0 * kPi, -3.0 * kPi, 1e6, -1e6, 1e-300};
+  for (int k = -20000; k <= 20000; ++k) angles.push_back(k * 1e-3 * kPi + 1e-7 * k);
+  for (const double a : angles) {
+    const double got = wrap_angle(a), want = reference(a);
+    EXPECT_EQ(std::signbit(got), std::signbit(want)) << a;
+    EXPECT_EQ(got, want) << a;
+    EXPECT_TRUE(got > -kPi && got <= kPi) << a;
+  }
+  EXPECT_TRUE(std::isnan(wrap_angle(std::nan(""))));
+}
+
 TEST(Segment, InteriorProjection) {
   expect_near(closest_point_on_segment({2, 3}, {0, 0}, {4, 0}), {2, 0});
   EXPECT_NEAR(segment_distance({2, 3}, {0, 0}, {4, 0}), 3.0, kTol);

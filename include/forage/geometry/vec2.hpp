@@ -44,6 +44,9 @@ inline bool is_finite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y);
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
   constexpr double kPi = 3.14159265358979323846;
+  // Already in (-pi, pi], where remainder() would return a itself (|a| <= half of 2 pi, a tie
+  // at pi going to the even quotient 0): most angles are, and remainder() is slow.
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
