@@ -34,12 +34,7 @@ Bug2Planner::Bug2Planner(const Bug2Params& params, const PlannerContext& context
       scan_memory_(kScanMemoryCell * context.scale.body(), kScanMemoryHorizon * context.scale.body_time()) {}
 
 PlanStep Bug2Planner::step(const Observation& observed) {
-  // Under a lidar, what it saw behind it as it turned counts too (planning/scan_memory.hpp).
-  Observation obs = observed;
-  obs.obstacles = scan_memory_.update(observed);
-  PlanStep out = plan(obs);
-  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
-  return out;
+  return step_from_scan(observed, scan_memory_, guard_, [this](const Observation& obs) { return plan(obs); });
 }
 
 PlanStep Bug2Planner::plan(const Observation& obs) {

@@ -476,6 +476,17 @@ namespace {
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
+/// f(d, nx, ny, nk) for each neighbour (nx, ny) = (x, y) + sign * delta_d inside the w x h box,
+/// nk its index: sign +1 the cells (x, y) steps into along d, -1 those that step into (x, y).
+template <class F>
+void for_each_neighbour(std::int32_t x, std::int32_t y, std::int32_t w, std::int32_t h, int sign, F&& f) {
+  for (int d = 0; d < 8; ++d) {
+    const std::int32_t nx = x + sign * kDx[d], ny = y + sign * kDy[d];
+    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+    f(d, nx, ny, static_cast<std::uint32_t>(ny * w + nx));
+  }
+}
+
 }  // namespace
 
 // The per-cell costs of the field being computed or repaired, made from flags_ by load_costs().
@@ -516,28 +527,22 @@ void GoalField::propagate(std::vector<Item>& heap) {
     if (v > value_[k]) continue;
     const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
     const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
-    for (int d = 0; d < 8; ++d) {
-      const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
-      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-      const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
+    for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t, std::int32_t, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
         push(heap, {candidate, nk});
       }
-    }
+    });
   }
 }
 
 double GoalField::best_from_neighbours(std::int32_t x, std::int32_t y) const {
   double best = seed(x, y);
-  for (int d = 0; d < 8; ++d) {
-    // The neighbour u = (x, y) - delta steps into (x, y) along d.
-    const std::int32_t ux = x - kDx[d], uy = y - kDy[d];
-    if (ux < 0 || uy < 0 || ux >= w_ || uy >= h_) continue;
-    if (!std::isfinite(value_[static_cast<std::size_t>(uy * w_ + ux)])) continue;
-    best = std::min(best, step_value(ux, uy, d));
-  }
+  // Each neighbour u that steps into (x, y).
+  for_each_neighbour(x, y, w_, h_, -1, [&](int d, std::int32_t ux, std::int32_t uy, std::uint32_t uk) {
+    if (std::isfinite(value_[uk])) best = std::min(best, step_value(ux, uy, d));
+  });
   return best;
 }
 
@@ -572,13 +577,9 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     if (std::isfinite(after) != std::isfinite(before)) {
       const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
       const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
-      for (int d = 0; d < 8; ++d) {
-        const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
-        if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-        const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
-        if (std::isfinite(after)) cheaper.push_back(nk);
-        else check.push_back(nk);
-      }
+      for_each_neighbour(x, y, w_, h_, +1, [&](int, std::int32_t, std::int32_t, std::uint32_t nk) {
+        (std::isfinite(after) ? cheaper : check).push_back(nk);
+      });
     }
   }
   load_costs();
@@ -593,22 +594,15 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     // Supported: its value is its seed, or a neighbour still holding its value steps into it
     // for exactly that value.
     bool supported = seed(x, y) == value_[k];
-    for (int d = 0; d < 8 && !supported; ++d) {
-      const std::int32_t ux = x - kDx[d], uy = y - kDy[d];
-      if (ux < 0 || uy < 0 || ux >= w_ || uy >= h_) continue;
-      const auto uk = static_cast<std::size_t>(uy * w_ + ux);
-      if (lost[uk] || !std::isfinite(value_[uk])) continue;
-      supported = step_value(ux, uy, d) == value_[k];
-    }
+    for_each_neighbour(x, y, w_, h_, -1, [&](int d, std::int32_t ux, std::int32_t uy, std::uint32_t uk) {
+      if (!supported && !lost[uk] && std::isfinite(value_[uk])) supported = step_value(ux, uy, d) == value_[k];
+    });
     if (supported) continue;
     lost[k] = 1;
     lost_cells.push_back(k);
-    for (int d = 0; d < 8; ++d) {
-      const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
-      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-      const auto nk = static_cast<std::uint32_t>(ny * w_ + nx);
+    for_each_neighbour(x, y, w_, h_, +1, [&](int, std::int32_t, std::int32_t, std::uint32_t nk) {
       if (!lost[nk] && std::isfinite(value_[nk])) check.push_back(nk);
-    }
+    });
   }
   for (std::uint32_t k : lost_cells) value_[k] = kInfinity;
   thread_local std::vector<Item> heap;

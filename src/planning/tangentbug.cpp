@@ -256,12 +256,7 @@ PlanStep TangentBugPlanner::drive(const Observation& obs, Vec2 target, std::stri
 }
 
 PlanStep TangentBugPlanner::step(const Observation& observed) {
-  // Under a lidar, what it saw behind it as it turned counts too (planning/scan_memory.hpp).
-  Observation obs = observed;
-  obs.obstacles = scan_memory_.update(observed);
-  PlanStep out = plan(obs);
-  guard_.apply(obs, out);  // the arc it drives to the target (planning/safety.hpp)
-  return out;
+  return step_from_scan(observed, scan_memory_, guard_, [this](const Observation& obs) { return plan(obs); });
 }
 
 PlanStep TangentBugPlanner::plan(const Observation& obs) {

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "forage/planning/planner.hpp"
+#include "forage/planning/safety.hpp"
 #include "forage/sensing/observation.hpp"
 
 namespace forage {
@@ -41,5 +43,17 @@ class ScanMemory {
   std::vector<Shape> discs_;
   std::vector<SensedObstacle> out_;
 };
+
+/// The step of a range-scan planner (tangentbug, bug2): plan(obs) from the obstacles the scan
+/// memory gives (under a lidar, what it saw behind it as it turned counts too), then the guard
+/// on the arc it drives to the target (planning/safety.hpp).
+template <class Plan>
+PlanStep step_from_scan(const Observation& observed, ScanMemory& memory, StepGuard& guard, Plan&& plan) {
+  Observation obs = observed;
+  obs.obstacles = memory.update(observed);
+  PlanStep out = plan(obs);
+  guard.apply(obs, out);
+  return out;
+}
 
 }  // namespace forage
