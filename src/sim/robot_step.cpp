@@ -47,6 +47,12 @@ std::span<const std::uint32_t> NeighbourList::around(const World& world, Vec2 p,
   return statics_;
 }
 
+std::optional<std::span<const std::uint32_t>> NeighbourList::covering(Vec2 p, double reach) const {
+  // The list holds what lies within range + skin of its centre (a hair less, as above).
+  if (range_ < 0.0 || !(distance(p, centre_) + reach <= (range_ + skin_) * (1.0 - 1e-6))) return std::nullopt;
+  return std::span<const std::uint32_t>(statics_);
+}
+
 std::span<const std::uint32_t> RobotNeighbourList::around(const RobotBodies& bodies, Vec2 p, double range) {
   // Both ends may have moved: this robot from the centre, the other by the drift at most.
   const double keep = skin_ * (1.0 - 1e-6);
@@ -311,7 +317,11 @@ void advance(RobotAgent& a, const Scenario& scenario, const World& world, double
     const double f = static_cast<double>(k) / points;
     const Pose pose = k == points ? a.state.pose : pose_along_step(start, a.state, scenario.robot.wheel_base, dt, f);
     const double tk = k == points ? t + dt : t + f * dt;
-    if (!contains(world.bounds(), pose.position) || world.clearance(pose.position, r, tk) < r) {
+    // The static obstacles from the robot's neighbour list when it covers the body there.
+    const auto statics = a.neighbours.covering(pose.position, r);
+    const double clear = statics ? world.clearance_among(pose.position, r, tk, *statics)
+                                 : world.clearance(pose.position, r, tk);
+    if (!contains(world.bounds(), pose.position) || clear < r) {
       a.collided = true;
       a.state.pose = pose;
       return;

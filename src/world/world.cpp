@@ -150,9 +150,15 @@ RayHit World::ray_cast(Vec2 p, Vec2 u, double range, double t) const {
 double World::clearance(Vec2 p, double range, double t) const {
   std::vector<std::uint32_t>& ids = grid_scratch();
   static_index_.query(query_box(p, range), ids);
+  for (std::uint32_t& k : ids) k = static_ids_[k];
+  return clearance_among(p, range, t, ids);
+}
+
+double World::clearance_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics) const {
+  // Statics beyond range change nothing: the least starts at range (and a grid is searched no
+  // further than the least so far).
   double best = range;
-  for (const std::uint32_t k : ids) {
-    const std::uint32_t i = static_ids_[k];
+  for (const std::uint32_t i : statics) {
     const Shape& shape = obstacles_[i].shape;
     const double d = std::holds_alternative<Grid>(shape) ? closest_point_within(shape, p, best).distance
                                                          : signed_distance(i, p, t);

@@ -77,6 +77,40 @@ TEST(NeighbourList, SensesWhatAFullQueryAndBruteForceSenseAlongRandomWalks) {
   }
 }
 
+TEST(NeighbourList, GivesTheWorldsClearanceWhereverItCoversTheBody) {
+  // advance() tests the body at each arc point against the list when covering() says it holds
+  // everything within reach there: the clearance must then be the world's, to the bit, and the
+  // list must say so for points near where it was taken, and not far from it.
+  const double range = 6.0, r = 0.5;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const World world = mixed_world(seed, 400, 120.0);
+    NeighbourList list(1.0);
+    EXPECT_FALSE(list.covering({60.0, 60.0}, r)) << "no list taken yet";
+    std::mt19937_64 rng(seed * 13 + 1);
+    std::uniform_real_distribution<double> offset(-8.0, 8.0);
+    Vec2 p{60.0, 60.0};
+    int covered = 0, uncovered = 0;
+    for (int step = 0; step < 400; ++step) {
+      p = {std::clamp(p.x + 0.3 * offset(rng), 1.0, 119.0), std::clamp(p.y + 0.3 * offset(rng), 1.0, 119.0)};
+      const double t = 0.05 * step;
+      list.around(world, p, range);
+      const Vec2 q = p + Vec2{offset(rng), offset(rng)};
+      const auto statics = list.covering(q, r);
+      if (!statics) {
+        ++uncovered;
+        continue;
+      }
+      ++covered;
+      ASSERT_EQ(world.clearance_among(q, r, t, *statics), world.clearance(q, r, t)) << "seed " << seed << " step " << step;
+      if (const auto wide = list.covering(q, 3.0)) {
+        ASSERT_EQ(world.clearance_among(q, 3.0, t, *wide), world.clearance(q, 3.0, t)) << "a range of 3 m";
+      }
+    }
+    EXPECT_GT(covered, 100);
+    EXPECT_GT(uncovered, 20);
+  }
+}
+
 /// The robots other than i within range of p: brute force over every body in the world.
 std::vector<std::uint32_t> robots_in_range(const RobotBodies& bodies, std::uint32_t i, Vec2 p, double range) {
   std::vector<std::uint32_t> out;

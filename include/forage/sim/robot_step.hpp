@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,9 @@ class NeighbourList {
   /// The static obstacles that may lie within range of p: the list, taken again when p has
   /// left its skin or the range changed.
   std::span<const std::uint32_t> around(const World& world, Vec2 p, double range);
+  /// The list as it is, when it holds every static obstacle within reach of p; none otherwise
+  /// (no list taken yet, or p too far from where it was).
+  std::optional<std::span<const std::uint32_t>> covering(Vec2 p, double reach) const;
   double skin() const { return skin_; }
   /// How many times the list was taken from the world.
   std::uint64_t rebuilds() const { return rebuilds_; }

@@ -65,6 +65,9 @@ class World {
   /// The smallest signed distance from p to any obstacle at time t, looking no further than
   /// range; returns range when nothing is closer.
   double clearance(Vec2 p, double range, double t) const;
+  /// clearance(p, range, t) with the static obstacles taken from `statics`, a static_near()
+  /// list taken with a reach that covers the disc of range round p: the same value.
+  double clearance_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics) const;
 
  private:
   Aabb bounds_;
