@@ -68,6 +68,36 @@ std::span<const std::uint32_t> RobotNeighbourList::around(const RobotBodies& bod
   return robots_;
 }
 
+void VirtualObstacleList::around(const VirtualObstacleBoard& board, std::uint32_t robot, Vec2 p, double range,
+                                 std::vector<VirtualObstacle>& out) {
+  const std::uint64_t count = board.known_count(robot);
+  if (!(skin_ > 0.0) || count == VirtualObstacleBoard::kUnknown) {
+    board.query(robot, p, range, out);
+    return;
+  }
+  // A hair inside the skin, so that rounding cannot drop one the board would give.
+  const double keep = skin_ * (1.0 - 1e-6);
+  if (count < count_ || range != range_ || !(distance(p, centre_) <= keep)) {
+    board.query(robot, p, range + skin_, list_);
+    centre_ = p;
+    range_ = range;
+    ++rebuilds_;
+  } else if (count > count_) {
+    // Learnt since: after all the list holds in the board's order; the board's test at the
+    // list's centre, as the query that took it.
+    const auto known = board.known_by(robot);
+    for (std::size_t k = count_; k < count; ++k) {
+      if (distance(centre_, known[k].center) - known[k].radius <= range_ + skin_) list_.push_back(known[k]);
+    }
+  }
+  count_ = count;
+  out.clear();
+  // The board's test (VirtualObstacleBoard::query), in its order.
+  for (const VirtualObstacle& v : list_) {
+    if (distance(p, v.center) - v.radius <= range) out.push_back(v);
+  }
+}
+
 double neighbour_skin(const Scenario& scenario) {
   return std::max(0.1 * scenario.sensor.range, 2.0 * scenario.robot.radius);
 }
@@ -76,6 +106,7 @@ RobotAgent make_robot_agent(const Scenario& scenario, std::size_t i, bool with_p
   RobotAgent a;
   a.neighbours = NeighbourList(neighbour_skin(scenario));
   a.robot_neighbours = RobotNeighbourList(neighbour_skin(scenario));
+  a.known_vos = VirtualObstacleList(neighbour_skin(scenario));
   a.goal = scenario.goal_of(i);
   a.state.pose = {scenario.robots[i].start, wrap_angle(scenario.yaw_of(i))};
   if (!with_planner) return a;
@@ -264,7 +295,7 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
     sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, a.neighbours,
           a.robot_neighbours, sensed);
   }
-  board.query(i, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
+  a.known_vos.around(board, i, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
   const Observation obs{.t = t,
                         .pose = a.state.pose,
                         .velocity = a.velocity(),

@@ -111,6 +111,52 @@ TEST(NeighbourList, GivesTheWorldsClearanceWhereverItCoversTheBody) {
   }
 }
 
+TEST(VirtualObstacleList, GivesTheBoardsAnswerAsVirtualObstaclesArePublishedAndDelivered) {
+  // Robots walk while virtual obstacles are published round them, on a board where everyone
+  // knows everything at once and on one with a communication range and a latency: each tick
+  // the list's answer must be the board's query, element for element and in its order.
+  const double range = 6.0;
+  for (const bool local : {false, true}) {
+    SwarmParams swarm;
+    if (local) {
+      swarm.comm_range = 20.0;
+      swarm.latency = 0.3;
+    }
+    constexpr std::uint32_t kRobots = 4;
+    LocalBoard board(swarm, kRobots);
+    std::vector<VirtualObstacleList> lists(kRobots, VirtualObstacleList(1.5));
+    std::vector<Vec2> at(kRobots, Vec2{50.0, 50.0});
+    std::mt19937_64 rng(local ? 5 : 3);
+    std::uniform_real_distribution<double> step(-0.4, 0.4), spot(-12.0, 12.0), unit(0.0, 1.0);
+    std::vector<VirtualObstacle> got, want;
+    std::size_t answered = 0;
+    for (int tick = 0; tick < 800; ++tick) {
+      const double t = 0.05 * tick;
+      for (std::uint32_t i = 0; i < kRobots; ++i) {
+        at[i] = at[i] + Vec2{step(rng), step(rng)} * (1.0 + i);
+        lists[i].around(board, i, at[i], range, got);
+        board.query(i, at[i], range, want);
+        ASSERT_EQ(got.size(), want.size()) << "robot " << i << " tick " << tick;
+        for (std::size_t k = 0; k < got.size(); ++k) {
+          ASSERT_EQ(got[k].center, want[k].center);
+          ASSERT_EQ(got[k].robot, want[k].robot);
+          ASSERT_EQ(got[k].t, want[k].t);
+        }
+        answered += got.size();
+      }
+      if (unit(rng) < 0.2) {
+        const std::uint32_t by = static_cast<std::uint32_t>(unit(rng) * kRobots) % kRobots;
+        const VirtualObstacle v{.center = at[by] + Vec2{spot(rng), spot(rng)}, .radius = 0.5 + 2.0 * unit(rng), .robot = by, .t = t};
+        board.publish({&v, 1});
+      }
+      const std::vector<std::uint8_t> in_world(kRobots, 1);
+      board.exchange(t, at, in_world);
+    }
+    EXPECT_GT(answered, 500u);
+    for (const VirtualObstacleList& l : lists) EXPECT_LT(l.rebuilds(), 700u) << "the list is taken again too often";
+  }
+}
+
 /// The robots other than i within range of p: brute force over every body in the world.
 std::vector<std::uint32_t> robots_in_range(const RobotBodies& bodies, std::uint32_t i, Vec2 p, double range) {
   std::vector<std::uint32_t> out;

@@ -50,6 +50,29 @@ class NeighbourList {
   std::uint64_t rebuilds_ = 0;
 };
 
+/// The same for the virtual obstacles a robot knows (VirtualObstacleBoard::query): the ones
+/// within range plus the skin of where it was taken, taken again when the robot has left the
+/// skin; what it learnt since (the board's known_count()) is added in the order it learnt it.
+/// Each tick's answer is filtered from it by the board's own test, so it is the board's
+/// answer, in its order.
+class VirtualObstacleList {
+ public:
+  VirtualObstacleList() = default;
+  /// skin [m] > 0; 0 turns the list off (each call queries the board).
+  explicit VirtualObstacleList(double skin) : skin_(skin) {}
+  void around(const VirtualObstacleBoard& board, std::uint32_t robot, Vec2 p, double range,
+              std::vector<VirtualObstacle>& out);
+  std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  double skin_ = 0.0;
+  double range_ = -1.0;
+  Vec2 centre_;
+  std::uint64_t count_ = 0;  // known_count() when the list was last brought up to date
+  std::vector<VirtualObstacle> list_;
+  std::uint64_t rebuilds_ = 0;
+};
+
 struct RobotBodies;
 
 /// The same for the other robots, who move too: the list holds the robots within range plus
@@ -106,6 +129,7 @@ struct RobotAgent {
   bool collided = false;
   NeighbourList neighbours;             ///< of the world's static obstacles, for sensing
   RobotNeighbourList robot_neighbours;  ///< of the other robots, for sensing
+  VirtualObstacleList known_vos;        ///< of the virtual obstacles it knows
 
   Vec2 velocity() const { return from_angle(state.pose.yaw) * state.linear_speed(); }
 };

@@ -41,6 +41,15 @@ class VirtualObstacleBoard {
   /// first. The default filters known_by(); a board may index them.
   virtual void query(std::uint32_t robot, Vec2 p, double range, std::vector<VirtualObstacle>& out) const;
 
+  /// For a board whose known_by() lists only grow: their length, so that what a robot learnt
+  /// since a query is known_by(robot) from the length it had then. kUnknown (the default) when
+  /// the board cannot promise it, and then no query's answer is kept.
+  static constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
+  virtual std::uint64_t known_count(std::uint32_t robot) const {
+    (void)robot;
+    return kUnknown;
+  }
+
   /// Phase 2: a robot's newly learnt map cells (item.robot names it), delivered as virtual
   /// obstacles are. The default board shares none.
   virtual void publish_map(std::span<const MapCell> items) { (void)items; }
@@ -73,6 +82,8 @@ class LocalBoard final : public VirtualObstacleBoard {
   std::span<const VirtualObstacle> known_by(std::uint32_t robot) const override;
   std::span<const VirtualObstacle> all() const override { return vos_.all; }
   void query(std::uint32_t robot, Vec2 p, double range, std::vector<VirtualObstacle>& out) const override;
+  /// What a robot knows only grows.
+  std::uint64_t known_count(std::uint32_t robot) const override { return known_by(robot).size(); }
   void publish_map(std::span<const MapCell> items) override;
   std::span<const MapCell> map_known_by(std::uint32_t robot) const override;
   const MapLayer* map_layer() const override { return everyone_knows_all_ ? &layer_ : nullptr; }
