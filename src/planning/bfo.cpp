@@ -36,14 +36,11 @@ double clearance_of(Vec2 p, const Observation& obs) {
   return c;
 }
 
-/// clearance_of(p, obs) >= keep, testing only what could be nearer: a signed distance changes no
-/// faster than the point moves, so an obstacle whose surface is keep + |p - robot| beyond the
-/// robot's centre keeps keep from p (the micrometre covers rounding).
+/// clearance_of(p, obs) >= keep, testing only what may come within keep of p.
 bool keeps_clear(Vec2 p, const Observation& obs, double keep) {
   const double reach = distance(p, obs.pose.position);
   for (const SensedObstacle& o : obs.obstacles) {
-    if (o.surface.distance - reach - 1e-6 >= keep) continue;
-    if (surface_distance(o, p) < keep) return false;
+    if (may_come_within(o, reach, keep) && surface_distance(o, p) < keep) return false;
   }
   return true;
 }

@@ -26,27 +26,37 @@ void near_obstacles(const Observation& obs, const Scale& scale, double horizon,
   }
 }
 
+/// Ticks to brake from top speed to a stop, and one.
+int brake_ticks(const Scale& scale) {
+  return static_cast<int>(std::ceil(scale.max_speed / scale.max_accel / scale.dt)) + 1;
+}
+
+/// Lowers least to the body's clearance at t from each of the near obstacles, each moved on at
+/// its velocity (in the obstacle's frame at the observation).
+void lower_to_clearance(const Observation& obs, const std::vector<const SensedObstacle*>& near,
+                        const DiffDriveState& state, double t, double& least) {
+  for (const SensedObstacle* o : near) {
+    least = std::min(least, surface_distance(*o, state.pose.position - o->velocity * t) - obs.robot_radius);
+  }
+}
+
 /// The least clearance of the body over a predicted drive: `drive_ticks` ticks of tracking
 /// target at the cap, then, with `then_brake`, both wheels braked to a stop (the zero command,
 /// which is what a target at the robot's own position gives).
 double predicted_drive(const Observation& obs, Vec2 target, double max_speed, const Scale& scale, int drive_ticks,
                        bool then_brake) {
-  const int brake_ticks = then_brake ? static_cast<int>(std::ceil(scale.max_speed / scale.max_accel / scale.dt)) + 1 : 0;
+  const int braking = then_brake ? brake_ticks(scale) : 0;
   thread_local std::vector<const SensedObstacle*> near;
-  near_obstacles(obs, scale, (drive_ticks + brake_ticks) * scale.dt, near);
+  near_obstacles(obs, scale, (drive_ticks + braking) * scale.dt, near);
   double least = std::numeric_limits<double>::infinity();
   if (near.empty()) return least;
   const RobotParams robot = robot_of(scale);
   const TrackingParams tracking = TrackingParams::for_robot(robot);
   DiffDriveState state{obs.pose, obs.wheel_speeds.x, obs.wheel_speeds.y};
-  for (int k = 1; k <= drive_ticks + brake_ticks; ++k) {
+  for (int k = 1; k <= drive_ticks + braking; ++k) {
     const WheelCommand command = k <= drive_ticks ? track(state, target, max_speed, robot, tracking) : WheelCommand{};
     state = integrate(state, command, robot, scale.dt);
-    const double t = k * scale.dt;
-    for (const SensedObstacle* o : near) {
-      const Vec2 q = state.pose.position - o->velocity * t;  // in the obstacle's frame at the observation
-      least = std::min(least, surface_distance(*o, q) - obs.robot_radius);
-    }
+    lower_to_clearance(obs, near, state, k * scale.dt, least);
     if (k > drive_ticks && state.v_left == 0.0 && state.v_right == 0.0) break;
   }
   return least;
@@ -62,38 +72,31 @@ double guard_horizon(const Scale& scale) { return scale.max_speed / scale.max_ac
 /// the same bits: both begin with the same tick of tracking, predicted once.
 double drive_clearance(const Observation& obs, Vec2 target, double max_speed, const Scale& scale) {
   const int ticks = std::max(1, static_cast<int>(std::ceil(guard_horizon(scale) / scale.dt)));
-  const int brake_ticks = static_cast<int>(std::ceil(scale.max_speed / scale.max_accel / scale.dt)) + 1;
+  const int braking = brake_ticks(scale);
   thread_local std::vector<const SensedObstacle*> near_drive, near_brake;
   near_obstacles(obs, scale, ticks * scale.dt, near_drive);
-  near_obstacles(obs, scale, (1 + brake_ticks) * scale.dt, near_brake);
+  near_obstacles(obs, scale, (1 + braking) * scale.dt, near_brake);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (near_drive.empty() && near_brake.empty()) return kInf;
   const RobotParams robot = robot_of(scale);
   const TrackingParams tracking = TrackingParams::for_robot(robot);
-  auto least_at = [&](const std::vector<const SensedObstacle*>& near, const DiffDriveState& state, double t,
-                      double& least) {
-    for (const SensedObstacle* o : near) {
-      const Vec2 q = state.pose.position - o->velocity * t;  // in the obstacle's frame at the observation
-      least = std::min(least, surface_distance(*o, q) - obs.robot_radius);
-    }
-  };
   const DiffDriveState start{obs.pose, obs.wheel_speeds.x, obs.wheel_speeds.y};
   const DiffDriveState first = integrate(start, track(start, target, max_speed, robot, tracking), robot, scale.dt);
   double drive = kInf, brake = kInf;
   if (!near_drive.empty()) {
     DiffDriveState state = first;
-    least_at(near_drive, state, scale.dt, drive);
+    lower_to_clearance(obs, near_drive, state, scale.dt, drive);
     for (int k = 2; k <= ticks; ++k) {
       state = integrate(state, track(state, target, max_speed, robot, tracking), robot, scale.dt);
-      least_at(near_drive, state, k * scale.dt, drive);
+      lower_to_clearance(obs, near_drive, state, k * scale.dt, drive);
     }
   }
   if (!near_brake.empty()) {
     DiffDriveState state = first;
-    least_at(near_brake, state, scale.dt, brake);
-    for (int k = 2; k <= 1 + brake_ticks; ++k) {
+    lower_to_clearance(obs, near_brake, state, scale.dt, brake);
+    for (int k = 2; k <= 1 + braking; ++k) {
       state = integrate(state, WheelCommand{}, robot, scale.dt);
-      least_at(near_brake, state, k * scale.dt, brake);
+      lower_to_clearance(obs, near_brake, state, k * scale.dt, brake);
       if (state.v_left == 0.0 && state.v_right == 0.0) break;
     }
   }
@@ -173,12 +176,10 @@ double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double sp
   double least = std::numeric_limits<double>::infinity();
   for (const SensedObstacle& o : obs.obstacles) {
     if (!is_moving(o)) continue;
-    // On the way, the body is at most `reach` from the robot's centre and the obstacle has moved
-    // at most |v| horizon: nearer than its surface now less both, it cannot come (a signed distance
-    // changes no faster than the point moves). When that is no less than the least so far (or
-    // the ceiling), it cannot change the least below it (the micrometre covers rounding).
-    const double bound = o.surface.distance - reach - norm(o.velocity) * horizon - obs.robot_radius;
-    if (bound - 1e-6 >= std::min(least, ceiling)) continue;
+    // On the way, the body is at most `reach` from the robot's centre and the obstacle moves at
+    // most |v| horizon: in its frame, the body stays within both of where it was measured. What
+    // cannot come within the least so far (or the ceiling) cannot change the least below it.
+    if (!may_come_within(o, reach + norm(o.velocity) * horizon, std::min(least, ceiling) + obs.robot_radius)) continue;
     for (int k = 0; k <= kSamples; ++k) {
       const double t = horizon * k / kSamples;
       const Vec2 q = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;
@@ -212,12 +213,11 @@ std::optional<Vec2> evade(const Observation& obs, double step, double keep, cons
   constexpr int kDirections = 36;
   std::optional<Vec2> best;
   double best_clearance = staying;
-  // The static obstacles a step can come within keep of: a signed distance changes no faster
-  // than the point moves (the micrometre covers rounding).
+  // The static obstacles a step may come within keep of.
   thread_local std::vector<const SensedObstacle*> statics;
   statics.clear();
   for (const SensedObstacle& o : obs.obstacles) {
-    if (!is_moving(o) && o.surface.distance - step - 1e-6 < obs.robot_radius + keep) statics.push_back(&o);
+    if (!is_moving(o) && may_come_within(o, step, obs.robot_radius + keep)) statics.push_back(&o);
   }
   for (int k = 0; k < kDirections; ++k) {
     const Vec2 c = p + from_angle(2.0 * 3.14159265358979323846 * k / kDirections) * step;

@@ -28,12 +28,11 @@ constexpr double kFieldRepulsion = 0.3;
 /// radius up to max, keeping keep from every sensed obstacle (other robots only when robots is set).
 double free_run(const Observation& obs, Vec2 dir, double max, double keep, bool robots) {
   const Vec2 p = obs.pose.position;
-  // Only what lies within max + keep of the robot can come within keep of the line: a signed
-  // distance changes no faster than the point moves (the micrometre covers rounding).
+  // Only what may come within keep of the line needs testing.
   thread_local std::vector<const SensedObstacle*> near;
   near.clear();
   for (const SensedObstacle& o : obs.obstacles) {
-    if ((robots || o.kind != SensedKind::Robot) && o.surface.distance < max + keep + 1e-6) near.push_back(&o);
+    if ((robots || o.kind != SensedKind::Robot) && may_come_within(o, max, keep)) near.push_back(&o);
   }
   const double stride = 0.5 * obs.robot_radius;  // [m]
   double run = 0.0;

@@ -36,6 +36,13 @@ inline bool is_moving(const SensedObstacle& o) {
 inline double surface_distance(const SensedObstacle& o, Vec2 p) {
   return signed_distance(*o.shape, p - o.offset);
 }
+/// False only when no point within reach of the robot's centre can be nearer than d to the
+/// sensed obstacle's surface (at the observation time): a signed distance changes no faster
+/// than the point moves, so such points are at least surface.distance - reach away (a micrometre
+/// more covers rounding). What may come within d is what needs an exact test; a NaN is tested.
+inline bool may_come_within(const SensedObstacle& o, double reach, double d) {
+  return !(o.surface.distance - reach - 1e-6 >= d);
+}
 /// The least signed distance from the segment [a, b] to the sensed obstacle's surface at the
 /// observation time: what a body driven straight from a to b keeps from it.
 inline double swept_surface_distance(const SensedObstacle& o, Vec2 a, Vec2 b) {
