@@ -1,6 +1,8 @@
 #include "forage/planning/memory_map.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <queue>
@@ -405,14 +407,14 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
 
   // Dijkstra from the goal cell, which is a source whatever it holds (the goal is in free space;
   // its cell may still touch an obstacle's margin); or from the sides cut off.
-  thread_local std::vector<Item> heap;
-  heap.clear();
+  thread_local std::vector<Item> sources;
+  sources.clear();
   auto source = [&](std::int32_t x, std::int32_t y) {
     const auto k = static_cast<std::uint32_t>(y * w_ + x);
     const double s = seed(x, y);
     if (s < value_[k]) {
       value_[k] = s;
-      push(heap, {s, k});
+      sources.push_back({s, k});
     }
   };
   if (goal_inside()) {
@@ -427,7 +429,7 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
       source(x, h_ - 1);
     }
   }
-  propagate(heap);
+  propagate(sources);
 }
 
 bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x0_ + w_ && gy_ < y0_ + h_; }
@@ -491,10 +493,28 @@ void for_each_neighbour(std::int32_t x, std::int32_t y, std::int32_t w, std::int
 
 // The per-cell costs of the field being computed or repaired, made from flags_ by load_costs().
 static thread_local std::vector<double> t_cost;
+// The least and the most of its finite costs.
+static thread_local double t_cost_least = 1.0, t_cost_most = 1.0;
 
 void GoalField::load_costs() const {
   t_cost.resize(flags_.size());
-  for (std::size_t k = 0; k < flags_.size(); ++k) t_cost[k] = cost(flags_[k]);
+  // The cost of every flag byte once, not of every cell: a field has few distinct bytes.
+  std::array<double, 256> of_flags;
+  for (int f = 0; f < 256; ++f) of_flags[static_cast<std::size_t>(f)] = cost(static_cast<std::uint8_t>(f));
+  std::array<bool, 256> present{};
+  for (std::size_t k = 0; k < flags_.size(); ++k) {
+    t_cost[k] = of_flags[flags_[k]];
+    present[flags_[k]] = true;
+  }
+  t_cost_least = kInfinity;
+  t_cost_most = 0.0;
+  for (int f = 0; f < 256; ++f) {
+    const double c = of_flags[static_cast<std::size_t>(f)];
+    if (!present[static_cast<std::size_t>(f)] || !std::isfinite(c)) continue;
+    t_cost_least = std::min(t_cost_least, c);
+    t_cost_most = std::max(t_cost_most, c);
+  }
+  if (!std::isfinite(t_cost_least)) t_cost_least = t_cost_most = 1.0;  // nothing to enter
 }
 
 inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const {
@@ -514,26 +534,118 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
   return value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c;
 }
 
-void GoalField::push(std::vector<Item>& heap, Item item) {
-  heap.push_back(item);
-  std::push_heap(heap.begin(), heap.end(), std::greater<>{});
-}
-
-void GoalField::propagate(std::vector<Item>& heap) {
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
-    const auto [v, k] = heap.back();
-    heap.pop_back();
-    if (v > value_[k]) continue;
-    const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
-    const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+void GoalField::relax_from(std::uint32_t k, std::vector<Item>& out) {
+  const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
+  const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+  if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
     for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t, std::int32_t, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
-        push(heap, {candidate, nk});
+        out.push_back({candidate, nk});
       }
     });
+    return;
+  }
+  // Inside the box's rim: step_value()'s arithmetic, with the four sides' costs loaded once for
+  // the corner rule and no bounds to test.
+  const double v = value_[k];
+  const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
+  const auto w = static_cast<std::uint32_t>(w_);
+  const double east = t_cost[k + 1], west = t_cost[k - 1], north = t_cost[k + w], south = t_cost[k - w];
+  auto enter = [&](std::uint32_t nk, double c, double length) {
+    if (c == kInfinity) return;
+    const double candidate = v + length * c;
+    if (candidate < value_[nk]) {
+      value_[nk] = candidate;
+      out.push_back({candidate, nk});
+    }
+  };
+  enter(k + 1, east, straight);
+  enter(k - 1, west, straight);
+  enter(k + w, north, straight);
+  enter(k - w, south, straight);
+  // A diagonal step may not cut the corner of a cell it may not enter (but under the Solid rule).
+  const bool corners = rule_ != FieldRule::Solid;
+  auto open = [&](double a, double b) { return !corners || (a != kInfinity && b != kInfinity); };
+  if (open(east, north)) enter(k + w + 1, t_cost[k + w + 1], diagonal);
+  if (open(east, south)) enter(k - w + 1, t_cost[k - w + 1], diagonal);
+  if (open(west, north)) enter(k + w - 1, t_cost[k + w - 1], diagonal);
+  if (open(west, south)) enter(k - w - 1, t_cost[k - w - 1], diagonal);
+}
+
+void GoalField::propagate(std::vector<Item>& sources) {
+  if (sources.empty()) return;
+  // Dijkstra from the sources, which already hold their values, on Dial's buckets (Dial 1969)
+  // rather than a binary heap, whose sifting was two thirds of a field's time (issue 14.4).
+  // The values are the heap's to the bit, whatever the order cells are taken in: a cell's value
+  // only falls, each fall queues it again, and the values come to the one solution of "a cell
+  // holds the least of its seed and of its neighbours' values plus the step" (one, since every
+  // step adds at least res * least cost). Taken by rising value, a cell is taken once; buckets
+  // half the cheapest step wide keep that: no cell can lower another of its own bucket. A step
+  // reaches at most `span` buckets ahead, so a ring of that many buckets holds them all. When
+  // the costs' range asks for more than kMaxBuckets, or the values are too large to number
+  // their buckets exactly, a binary heap instead.
+  const double least_step = map_->resolution() * t_cost_least;
+  const double ratio = t_cost_most / t_cost_least;
+  constexpr double kMaxBuckets = 4096.0;
+  const double span = std::ceil(2.0 * std::numbers::sqrt2 * ratio) + 3.0;
+  const double inv_width = 2.0 / least_step;
+  double most = 0.0;
+  for (const Item& item : sources) most = std::max(most, item.first);
+  // Values below 2^40 bucket widths: a step of at least two widths always moves at least one bucket on.
+  const double most_value = most + static_cast<double>(value_.size()) * std::numbers::sqrt2 * map_->resolution() * t_cost_most;
+  thread_local std::vector<Item> fresh;  // the cells one cell's value lowered
+  if (!(least_step > 0.0) || !(span <= kMaxBuckets) || !(most_value * inv_width < 0x1p40)) {
+    std::make_heap(sources.begin(), sources.end(), std::greater<>{});
+    while (!sources.empty()) {
+      std::pop_heap(sources.begin(), sources.end(), std::greater<>{});
+      const auto [v, k] = sources.back();
+      sources.pop_back();
+      if (v > value_[k]) continue;
+      fresh.clear();
+      relax_from(k, fresh);
+      for (const Item& item : fresh) {
+        sources.push_back(item);
+        std::push_heap(sources.begin(), sources.end(), std::greater<>{});
+      }
+    }
+    return;
+  }
+  const auto slots = static_cast<std::int64_t>(span);
+  auto bucket_of = [inv_width](double v) { return static_cast<std::int64_t>(v * inv_width); };  // v >= 0
+  std::sort(sources.begin(), sources.end());
+  thread_local std::vector<std::vector<Item>> buckets;
+  if (buckets.size() < static_cast<std::size_t>(slots)) buckets.resize(static_cast<std::size_t>(slots));
+  std::size_t next = 0, live = 0;
+  std::int64_t at = bucket_of(sources.front().first);
+  for (;;) {
+    // The sources within reach of the buckets join them.
+    for (; next < sources.size() && bucket_of(sources[next].first) < at + slots; ++next) {
+      buckets[static_cast<std::size_t>(bucket_of(sources[next].first) % slots)].push_back(sources[next]);
+      ++live;
+    }
+    if (live == 0) {
+      if (next == sources.size()) break;
+      at = bucket_of(sources[next].first);
+      continue;
+    }
+    std::vector<Item>& bucket = buckets[static_cast<std::size_t>(at % slots)];
+    for (std::size_t i = 0; i < bucket.size(); ++i) {
+      const auto [v, k] = bucket[i];
+      if (v > value_[k]) continue;
+      fresh.clear();
+      relax_from(k, fresh);
+      for (const Item& item : fresh) {
+        const std::int64_t b = bucket_of(item.first);
+        assert(b > at && b < at + slots);
+        buckets[static_cast<std::size_t>(b % slots)].push_back(item);
+      }
+      live += fresh.size();
+    }
+    live -= bucket.size();
+    bucket.clear();
+    ++at;
   }
 }
 
@@ -605,20 +717,20 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     });
   }
   for (std::uint32_t k : lost_cells) value_[k] = kInfinity;
-  thread_local std::vector<Item> heap;
-  heap.clear();
+  thread_local std::vector<Item> settled;
+  settled.clear();
   auto settle = [&](std::uint32_t k) {
     const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
     const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
     const double best = best_from_neighbours(x, y);
     if (best < value_[k]) {
       value_[k] = best;
-      push(heap, {best, k});
+      settled.push_back({best, k});
     }
   };
   for (std::uint32_t k : lost_cells) settle(k);
   for (std::uint32_t k : cheaper) settle(k);
-  propagate(heap);
+  propagate(settled);
   return true;
 }
 

@@ -138,6 +138,83 @@ TEST(FieldWindow, ACutFieldAgreesWithTheWholeGridWhenNothingIsKnownBeyondIt) {
   }
 }
 
+TEST(GoalField, HoldsTheValuesOfAHeapDijkstraToTheBit) {
+  // The field takes cells from Dial's buckets, or from a binary heap when the costs' range is
+  // too wide for buckets (unknown ground at 1e5 here). Either must give, to the bit, the values
+  // of Dijkstra with a binary heap under the Plan rule: the cost of entering a cell per metre
+  // (1 seen, unknown_cost unseen, roomy 4, at least 3 in a virtual obstacle; solid, tight and
+  // closed forbidden) and no diagonal step past a forbidden cell. A queue that loses a cell, or
+  // does not take a cell again when its value falls, fails this.
+  for (const double unknown : {2.0, 1.0, 1e5}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      std::mt19937_64 rng(seed);
+      MemoryMap map({{0.0, 0.0}, {40.0, 40.0}}, 0.25);
+      scatter(map, rng, 140, {20.0, 20.0}, 19.0);
+      for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
+      // Flagged corners: the field's box is then the whole map.
+      map.add(0, 0, kMapSeen);
+      map.add(map.width() - 1, map.height() - 1, kMapSeen);
+      const std::vector<VirtualObstacle> vos{{.center = {14.0, 25.0}, .radius = 3.0}, {.center = {27.0, 12.0}, .radius = 2.0}};
+      const Vec2 goal{31.0, 33.0};
+      GoalField field;
+      field.compute(map, goal, {6.0, 5.0}, vos, FieldRule::Plan, 3.0, 4.0, 16.0, GoalField::kInfinity, unknown);
+      const int w = map.width(), h = map.height();
+      const double res = map.resolution();
+      auto cost = [&](int x, int y) {
+        const std::uint8_t f = map.flags(x, y);
+        if (f & (kMapSolid | kMapTight | kMapClosed)) return GoalField::kInfinity;
+        double c = (f & kMapRoomy) ? 4.0 : (f & kMapSeen) ? 1.0 : unknown;
+        for (const VirtualObstacle& v : vos) {
+          if (distance(map.center(x, y), v.center) <= v.radius + 0.5 * res) c = std::max(c, 3.0);
+        }
+        return c;
+      };
+      std::vector<double> c(static_cast<std::size_t>(w * h)), d(c.size(), GoalField::kInfinity);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) c[static_cast<std::size_t>(y * w + x)] = cost(x, y);
+      }
+      using Item = std::pair<double, int>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+      const auto [gx, gy] = map.cell_of(goal);
+      d[static_cast<std::size_t>(gy * w + gx)] = 0.0;
+      open.push({0.0, gy * w + gx});
+      while (!open.empty()) {
+        const auto [v, k] = open.top();
+        open.pop();
+        if (v > d[static_cast<std::size_t>(k)]) continue;
+        const int x = k % w, y = k / w;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            const double cn = c[static_cast<std::size_t>(ny * w + nx)];
+            const bool diagonal = dx != 0 && dy != 0;
+            if (cn == GoalField::kInfinity) continue;
+            if (diagonal && (c[static_cast<std::size_t>(y * w + nx)] == GoalField::kInfinity ||
+                             c[static_cast<std::size_t>(ny * w + x)] == GoalField::kInfinity)) {
+              continue;
+            }
+            const double n = v + (diagonal ? std::numbers::sqrt2 : 1.0) * res * cn;
+            if (n < d[static_cast<std::size_t>(ny * w + nx)]) {
+              d[static_cast<std::size_t>(ny * w + nx)] = n;
+              open.push({n, ny * w + nx});
+            }
+          }
+        }
+      }
+      int finite = 0;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const double want = d[static_cast<std::size_t>(y * w + x)];
+          ASSERT_EQ(field.at(map.center(x, y)), want) << "unknown " << unknown << " seed " << seed << " cell " << x << ", " << y;
+          finite += std::isfinite(want) ? 1 : 0;
+        }
+      }
+      EXPECT_GT(finite, w * h / 2);
+    }
+  }
+}
+
 TEST(SwarmLayer, AMapReadingTheLayerGivesTheFieldOfAMergedMap) {
   std::mt19937_64 rng(7);
   const Aabb bounds{{0.0, 0.0}, {100.0, 100.0}};

@@ -231,8 +231,10 @@ class GoalField {
   double best_from_neighbours(std::int32_t x, std::int32_t y) const;
   /// Fills the thread's cost scratch from flags_, for step_value().
   void load_costs() const;
-  static void push(std::vector<Item>& heap, Item item);
-  void propagate(std::vector<Item>& heap);
+  /// Lowers the neighbours that (box index) k's value steps into more cheaply, and adds them to out.
+  void relax_from(std::uint32_t k, std::vector<Item>& out);
+  /// Dijkstra from sources, cells already holding their values; sources is used up.
+  void propagate(std::vector<Item>& sources);
 
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
