@@ -289,10 +289,21 @@ void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
   const auto [x0, y0] = cell_of(p - Vec2{range, range});
   const auto [x1, y1] = cell_of(p + Vec2{range, range});
   const double range2 = range * range;
+  // Most of the view was seen before: a cell already seen is told by its tile, looked up once
+  // per tile of a row, not once per cell. add() marks the rest, in the same order as before.
   for (std::int32_t iy = y0; iy <= y1; ++iy) {
+    std::int32_t tile_x = -1;
+    const Tile* tile = nullptr;
     for (std::int32_t ix = x0; ix <= x1; ++ix) {
       if (distance2(center(ix, iy), p) > range2) continue;
+      if (ix / kTile != tile_x) {
+        tile_x = ix / kTile;
+        const auto it = tiles_.find(tile_key(tile_x, iy / kTile));
+        tile = it == tiles_.end() ? nullptr : &it->second;
+      }
+      if (tile != nullptr && ((*tile)[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)] & kMapSeen)) continue;
       add(ix, iy, kMapSeen, fresh);
+      tile_x = -1;  // add() may have made the tile
     }
   }
 }
