@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <queue>
+#include <tuple>
 
 #include "forage/geometry/grid_walk.hpp"
 
@@ -623,13 +624,22 @@ void GoalField::propagate(std::vector<Item>& sources) {
     }
     return;
   }
-  const auto slots = static_cast<std::int64_t>(span);
   auto bucket_of = [inv_width](double v) { return static_cast<std::int64_t>(v * inv_width); };  // v >= 0
-  std::sort(sources.begin(), sources.end());
+  // A ring that holds the sources' buckets as well takes them all at once; wider apart, they are
+  // sorted and join the ring as it comes within reach of them.
+  double least = kInfinity;
+  for (const Item& item : sources) least = std::min(least, item.first);
+  constexpr std::int64_t kMostSlots = 1 << 14;
+  std::int64_t slots = static_cast<std::int64_t>(span);
+  if (const std::int64_t all = bucket_of(most) - bucket_of(least) + slots; all <= kMostSlots) {
+    slots = all;
+  } else {
+    std::sort(sources.begin(), sources.end());
+  }
   thread_local std::vector<std::vector<Item>> buckets;
   if (buckets.size() < static_cast<std::size_t>(slots)) buckets.resize(static_cast<std::size_t>(slots));
   std::size_t next = 0, live = 0;
-  std::int64_t at = bucket_of(sources.front().first);
+  std::int64_t at = bucket_of(least);
   for (;;) {
     // The sources within reach of the buckets join them.
     for (; next < sources.size() && bucket_of(sources[next].first) < at + slots; ++next) {
@@ -755,13 +765,19 @@ bool GoalField::near_cut(Vec2 p) const {
          (cut_[3] && y0_ + h_ - 1 - iy < kNear);
 }
 
-bool GoalField::covers(Vec2 p) const {
+bool GoalField::locate(Vec2 p, std::int32_t& ix, std::int32_t& iy, Vec2& c) const {
   if (map_ == nullptr) return false;
-  const auto [ix, iy] = map_->cell_of(p);
-  const Vec2 c = map_->center(ix, iy);
+  std::tie(ix, iy) = map_->cell_of(p);
+  c = map_->center(ix, iy);
   const double half = 0.5 * map_->resolution() + 1e-9;
   return std::abs(p.x - c.x) <= half && std::abs(p.y - c.y) <= half && ix >= x0_ && iy >= y0_ && ix < x0_ + w_ &&
          iy < y0_ + h_;
+}
+
+bool GoalField::covers(Vec2 p) const {
+  std::int32_t ix = 0, iy = 0;
+  Vec2 c;
+  return locate(p, ix, iy, c);
 }
 
 std::vector<Vec2> GoalField::descent(Vec2 p, std::size_t max_cells) const {
@@ -797,9 +813,10 @@ double GoalField::cell_value(std::int32_t ix, std::int32_t iy) const {
 }
 
 double GoalField::at(Vec2 p) const {
-  if (!covers(p)) return kInfinity;
-  const auto [ix, iy] = map_->cell_of(p);
-  return cell_value(ix, iy) + distance(p, map_->center(ix, iy));
+  std::int32_t ix = 0, iy = 0;
+  Vec2 c;
+  if (!locate(p, ix, iy, c)) return kInfinity;
+  return value_[static_cast<std::size_t>((iy - y0_) * w_ + (ix - x0_))] + distance(p, c);
 }
 
 }  // namespace forage

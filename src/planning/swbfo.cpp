@@ -188,8 +188,9 @@ void SwbfoPlanner::note_change(std::int32_t ix, std::int32_t iy, bool own) {
 bool SwbfoPlanner::way_touched() const {
   // Cells that become blocked only lengthen ways: the field's way from the robot stays the
   // shortest unless one of them lies on it.
-  for (std::uint64_t c : changed_) {
-    if (way_cells_.contains(c)) return true;
+  // Those checked at an earlier call lay off the way, which has not changed since.
+  for (; changed_checked_ < changed_.size(); ++changed_checked_) {
+    if (way_cells_.contains(changed_[changed_checked_])) return true;
   }
   // The swarm's layer: in a tile of the way that gained a blocking or dearer cell, a way cell
   // whose flags (but seen) differ from those the field was computed with.
@@ -420,6 +421,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     vos_changed_ = false;
     seen_changed_ = false;
     changed_.clear();
+    changed_checked_ = 0;
   }
   if (!std::isfinite(field_near(p))) refresh_field(obs);  // it has moved into a cell off the field
   if (!std::isfinite(field_near(p))) {
@@ -497,6 +499,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   field_time_ = obs.t;
   // The cells of the way down and their neighbours, for way_touched().
   way_cells_.clear();
+  changed_checked_ = 0;
   way_tiles_.clear();
   way_flags_.clear();
   layer_ = obs.swarm_map;

@@ -214,6 +214,8 @@ class GoalField {
   std::vector<Vec2> descent(Vec2 p, std::size_t max_cells) const;
 
  private:
+  /// p's cell and its centre; true when the box holds the cell and the cell holds p.
+  bool locate(Vec2 p, std::int32_t& ix, std::int32_t& iy, Vec2& c) const;
   /// The value of a cell; infinite outside the box.
   double cell_value(std::int32_t ix, std::int32_t iy) const;
   using Item = std::pair<double, std::uint32_t>;

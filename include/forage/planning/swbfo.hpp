@@ -134,6 +134,7 @@ class SwbfoPlanner final : public LocalPlanner {
   bool seen_once_ = false;
   Vec2 seen_at_;
   std::vector<std::uint64_t> changed_;         // the cells changed since then
+  mutable std::size_t changed_checked_ = 0;    // changed_[0, this) lie off way_cells_ (way_touched())
   std::unordered_set<std::uint64_t> way_cells_;  // the field's way down from where it was computed, grown by a cell
   double field_time_ = 0.0;
   bool mapped_once_ = false;
