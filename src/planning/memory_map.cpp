@@ -670,11 +670,40 @@ void GoalField::propagate(std::vector<Item>& sources) {
   }
 }
 
+template <class F>
+void GoalField::for_each_step_into(std::uint32_t k, F&& f) const {
+  const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
+  const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+  bool stop = false;
+  if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
+    for_each_neighbour(x, y, w_, h_, -1, [&](int d, std::int32_t ux, std::int32_t uy, std::uint32_t uk) {
+      if (!stop && std::isfinite(value_[uk])) stop = f(uk, step_value(ux, uy, d));
+    });
+    return;
+  }
+  // Inside the rim: step_value()'s arithmetic, with k's cost loaded once (a step into a cell
+  // that may not be entered gives nothing) and no bounds to test.
+  const double c = t_cost[k];
+  if (c == kInfinity) return;
+  const auto w = static_cast<std::int32_t>(w_);
+  const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
+  for (int d = 0; d < 8 && !stop; ++d) {
+    const auto uk = static_cast<std::uint32_t>(static_cast<std::int32_t>(k) - kDy[d] * w - kDx[d]);
+    if (!std::isfinite(value_[uk])) continue;
+    if (d >= 4 && rule_ != FieldRule::Solid &&
+        (t_cost[static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDy[d] * w)] == kInfinity ||
+         t_cost[static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDx[d])] == kInfinity)) {
+      continue;
+    }
+    stop = f(uk, value_[uk] + (d >= 4 ? diagonal : straight) * c);
+  }
+}
+
 double GoalField::best_from_neighbours(std::int32_t x, std::int32_t y) const {
   double best = seed(x, y);
-  // Each neighbour u that steps into (x, y).
-  for_each_neighbour(x, y, w_, h_, -1, [&](int d, std::int32_t ux, std::int32_t uy, std::uint32_t uk) {
-    if (std::isfinite(value_[uk])) best = std::min(best, step_value(ux, uy, d));
+  for_each_step_into(static_cast<std::uint32_t>(y * w_ + x), [&](std::uint32_t, double v) {
+    best = std::min(best, v);
+    return false;
   });
   return best;
 }
@@ -727,9 +756,12 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     // Supported: its value is its seed, or a neighbour still holding its value steps into it
     // for exactly that value.
     bool supported = seed(x, y) == value_[k];
-    for_each_neighbour(x, y, w_, h_, -1, [&](int d, std::int32_t ux, std::int32_t uy, std::uint32_t uk) {
-      if (!supported && !lost[uk] && std::isfinite(value_[uk])) supported = step_value(ux, uy, d) == value_[k];
-    });
+    if (!supported) {
+      for_each_step_into(k, [&](std::uint32_t uk, double v) {
+        supported = !lost[uk] && v == value_[k];
+        return supported;
+      });
+    }
     if (supported) continue;
     lost[k] = 1;
     lost_cells.push_back(k);

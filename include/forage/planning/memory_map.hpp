@@ -230,6 +230,10 @@ class GoalField {
   double seed(std::int32_t x, std::int32_t y) const;
   /// The value (x, y)'s neighbour d gets through (x, y); infinite when the step is forbidden.
   double step_value(std::int32_t x, std::int32_t y, int d) const;
+  /// f(uk, v) for each neighbour uk of box cell k holding a value, v the value k gets through
+  /// it (infinite when the step is forbidden), until f returns true.
+  template <class F>
+  void for_each_step_into(std::uint32_t k, F&& f) const;
   double best_from_neighbours(std::int32_t x, std::int32_t y) const;
   /// Fills the thread's cost scratch from flags_, for step_value().
   void load_costs() const;
