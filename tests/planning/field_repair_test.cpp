@@ -82,11 +82,16 @@ TEST(FieldRepair, TooManyChangesLeaveTheFieldToBeComputedAnew) {
   EXPECT_TRUE(field.update(map, {}, field.cells()));
 }
 
-/// Brute force: Dijkstra from cell (gx, gy) over the whole w x h grid, 8-connected, cost 1 a
-/// cell and no corner cutting, blocked where blocked(x, y).
-template <class Blocked>
-std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Blocked blocked) {
-  std::vector<double> d(static_cast<std::size_t>(w * h), GoalField::kInfinity);
+/// Brute force: Dijkstra with a binary heap from cell (gx, gy) over the whole w x h grid,
+/// 8-connected: entering (x, y) costs cost(x, y) a metre, infinite where it may not be entered,
+/// and no diagonal step cuts the corner of such a cell.
+template <class Cost>
+std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Cost cost) {
+  std::vector<double> c(static_cast<std::size_t>(w * h)), d(c.size(), GoalField::kInfinity);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) c[static_cast<std::size_t>(y * w + x)] = cost(x, y);
+  }
+  auto blocked = [&](int x, int y) { return c[static_cast<std::size_t>(y * w + x)] == GoalField::kInfinity; };
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   d[static_cast<std::size_t>(gy * w + gx)] = 0.0;
@@ -101,7 +106,8 @@ std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Blocke
         const int nx = x + dx, ny = y + dy;
         if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h || blocked(nx, ny)) continue;
         if (dx != 0 && dy != 0 && (blocked(x + dx, y) || blocked(x, y + dy))) continue;
-        const double n = v + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res;
+        // The field's arithmetic, to the bit: the step's length times the cost, then added.
+        const double n = v + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res * c[static_cast<std::size_t>(ny * w + nx)];
         if (n < d[static_cast<std::size_t>(ny * w + nx)]) {
           d[static_cast<std::size_t>(ny * w + nx)] = n;
           open.push({n, ny * w + nx});
@@ -128,7 +134,7 @@ TEST(FieldWindow, ACutFieldAgreesWithTheWholeGridWhenNothingIsKnownBeyondIt) {
   EXPECT_FALSE(field.covers(goal));  // cut: 1000 cells apart
   const auto [gx, gy] = map.cell_of(goal);
   const auto truth = brute_field(map.width(), map.height(), gx, gy, map.resolution(),
-                                 [&](int x, int y) { return (map.flags(x, y) & kMapTight) != 0; });
+                                 [&](int x, int y) { return (map.flags(x, y) & kMapTight) ? GoalField::kInfinity : 1.0; });
   const auto [rx, ry] = map.cell_of(robot);
   for (int dy = -8; dy <= 8; dy += 4) {
     for (int dx = -8; dx <= 8; dx += 4) {
@@ -169,39 +175,8 @@ TEST(GoalField, HoldsTheValuesOfAHeapDijkstraToTheBit) {
         }
         return c;
       };
-      std::vector<double> c(static_cast<std::size_t>(w * h)), d(c.size(), GoalField::kInfinity);
-      for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) c[static_cast<std::size_t>(y * w + x)] = cost(x, y);
-      }
-      using Item = std::pair<double, int>;
-      std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
       const auto [gx, gy] = map.cell_of(goal);
-      d[static_cast<std::size_t>(gy * w + gx)] = 0.0;
-      open.push({0.0, gy * w + gx});
-      while (!open.empty()) {
-        const auto [v, k] = open.top();
-        open.pop();
-        if (v > d[static_cast<std::size_t>(k)]) continue;
-        const int x = k % w, y = k / w;
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            const double cn = c[static_cast<std::size_t>(ny * w + nx)];
-            const bool diagonal = dx != 0 && dy != 0;
-            if (cn == GoalField::kInfinity) continue;
-            if (diagonal && (c[static_cast<std::size_t>(y * w + nx)] == GoalField::kInfinity ||
-                             c[static_cast<std::size_t>(ny * w + x)] == GoalField::kInfinity)) {
-              continue;
-            }
-            const double n = v + (diagonal ? std::numbers::sqrt2 : 1.0) * res * cn;
-            if (n < d[static_cast<std::size_t>(ny * w + nx)]) {
-              d[static_cast<std::size_t>(ny * w + nx)] = n;
-              open.push({n, ny * w + nx});
-            }
-          }
-        }
-      }
+      const auto d = brute_field(w, h, gx, gy, res, cost);
       int finite = 0;
       for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
