@@ -18,20 +18,6 @@ MemoryMap::MemoryMap(const Aabb& bounds, double resolution)
       nx_(std::max<std::int32_t>(1, static_cast<std::int32_t>(std::ceil((bounds.max.x - bounds.min.x) / resolution)))),
       ny_(std::max<std::int32_t>(1, static_cast<std::int32_t>(std::ceil((bounds.max.y - bounds.min.y) / resolution)))) {}
 
-std::pair<std::int32_t, std::int32_t> MemoryMap::cell_of(Vec2 p) const {
-  // Clamped in doubles, before the cast: a point far outside (p - range for a huge range)
-  // would overflow an int (issue 11.2).
-  auto index = [](double x, double lo, double res, std::int32_t n) {
-    const double i = std::floor((x - lo) / res);
-    return static_cast<std::int32_t>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
-  };
-  return {index(p.x, bounds_.min.x, resolution_, nx_), index(p.y, bounds_.min.y, resolution_, ny_)};
-}
-
-Vec2 MemoryMap::center(std::int32_t ix, std::int32_t iy) const {
-  return {bounds_.min.x + (ix + 0.5) * resolution_, bounds_.min.y + (iy + 0.5) * resolution_};
-}
-
 namespace {
 
 /// The length in cells of the shortest 8-connected way between two cells over free ground.
@@ -149,8 +135,13 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
   const Tile* cached = nullptr;
   const MapLayer::Tile* cached_shared = nullptr;
   const auto shared_forbidden = static_cast<std::uint8_t>(forbidden & overlay_mask_);
+  // Samples are half a cell apart: most fall in the cell before, already found clear.
+  std::int32_t last_x = -1, last_y = -1;
   for (int k = k0; k <= k1; ++k) {
     const auto [ix, iy] = cell_of(a + (b - a) * (static_cast<double>(k) / n));
+    if (ix == last_x && iy == last_y) continue;
+    last_x = ix;
+    last_y = iy;
     const std::int64_t key = tile_key(ix / kTile, iy / kTile);
     if (key != cached_key) {
       const auto it = tiles_.find(key);
@@ -814,29 +805,39 @@ bool GoalField::covers(Vec2 p) const {
 
 std::vector<Vec2> GoalField::descent(Vec2 p, std::size_t max_cells) const {
   std::vector<Vec2> out;
-  if (!covers(p)) return out;
-  auto [x, y] = map_->cell_of(p);
-  double v = cell_value(x, y);
-  while (out.size() < max_cells && std::isfinite(v) && v > 0.0) {
-    std::int32_t bx = x, by = y;
-    double best = v;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const double n = cell_value(x + dx, y + dy);
-        if (n < best) {
-          best = n;
-          bx = x + dx;
-          by = y + dy;
-        }
+  std::int32_t x = 0, y = 0;
+  double v = kInfinity;
+  if (!descent_start(p, x, y, v)) return out;
+  while (out.size() < max_cells && step_down(x, y, v)) out.push_back(map_->center(x, y));
+  return out;
+}
+
+bool GoalField::descent_start(Vec2 p, std::int32_t& x, std::int32_t& y, double& v) const {
+  if (!covers(p)) return false;
+  std::tie(x, y) = map_->cell_of(p);
+  v = cell_value(x, y);
+  return true;
+}
+
+bool GoalField::step_down(std::int32_t& x, std::int32_t& y, double& v) const {
+  if (!(std::isfinite(v) && v > 0.0)) return false;
+  std::int32_t bx = x, by = y;
+  double best = v;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const double n = cell_value(x + dx, y + dy);
+      if (n < best) {
+        best = n;
+        bx = x + dx;
+        by = y + dy;
       }
     }
-    if (bx == x && by == y) break;
-    x = bx;
-    y = by;
-    v = best;
-    out.push_back(map_->center(x, y));
   }
-  return out;
+  if (bx == x && by == y) return false;
+  x = bx;
+  y = by;
+  v = best;
+  return true;
 }
 
 double GoalField::cell_value(std::int32_t ix, std::int32_t iy) const {

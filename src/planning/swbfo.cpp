@@ -317,15 +317,25 @@ std::pair<Vec2, double> SwbfoPlanner::waypoint(const Observation& obs) const {
   const Vec2 p = obs.pose.position;
   constexpr std::uint8_t kBlocking = kMapSolid | kMapTight | kMapClosed;
   if (map_.clear_line(p, obs.goal, kBlocking)) return {obs.goal, 0.0};
-  const auto way = field_.descent(p, 400);
   Vec2 best = p;
   double best_value = field_near(p);
-  // Every fourth cell of the way, and its last: the farthest seen of those.
-  for (std::size_t k = 0; k < way.size(); k += 4) {
-    const std::size_t i = std::min(k + 3, way.size() - 1);
-    if (!map_.clear_line(p, way[i], kBlocking)) break;
-    best = way[i];
-    best_value = field_.at(way[i]);
+  // Every fourth cell of the way down (descent(p, 400)), and its last: the farthest seen of
+  // those. The way is walked only as far as the robot sees along it.
+  constexpr std::size_t kWayCells = 400;
+  std::int32_t x = 0, y = 0;
+  double v = GoalField::kInfinity;
+  if (!field_.descent_start(p, x, y, v)) return {best, best_value};
+  for (std::size_t taken = 0;;) {
+    std::size_t group = 0;
+    while (group < 4 && taken < kWayCells && field_.step_down(x, y, v)) {
+      ++group;
+      ++taken;
+    }
+    if (group == 0) break;
+    const Vec2 w = map_.center(x, y);
+    if (!map_.clear_line(p, w, kBlocking)) break;
+    best = w;
+    best_value = field_.at(w);
   }
   return {best, best_value};
 }

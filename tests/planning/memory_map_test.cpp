@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "forage/planning/rng.hpp"
 
@@ -160,6 +161,73 @@ TEST(GoalField, DescentLeadsDownToTheGoal) {
   ASSERT_FALSE(way.empty());
   EXPECT_LT(distance(way.back(), {30.0, 30.0}), 0.5);
   for (std::size_t k = 1; k < way.size(); ++k) EXPECT_LT(f.at(way[k]), f.at(way[k - 1]));
+}
+
+TEST(GoalField, ACellAtATimeTheDescentTakesTheSameWay) {
+  // Round a wall, so that the way turns; step_down() is what waypoint() walks lazily.
+  const Aabb bounds{{0.0, 0.0}, {40.0, 40.0}};
+  MemoryMap map(bounds, 0.5);
+  for (double x = 5.0; x < 30.0; x += 0.25) {
+    const auto [ix, iy] = map.cell_of({x, 20.0});
+    map.add(ix, iy, kMapSolid | kMapTight);
+  }
+  GoalField f;
+  f.compute(map, {20.0, 35.0}, {15.0, 5.0}, {}, FieldRule::Plan);
+  for (std::size_t most : {std::size_t{0}, std::size_t{7}, std::size_t{1000}}) {
+    const auto way = f.descent({15.0, 5.0}, most);
+    std::int32_t x = 0, y = 0;
+    double v = 0.0;
+    ASSERT_TRUE(f.descent_start({15.0, 5.0}, x, y, v));
+    std::size_t k = 0;
+    for (; k < most && f.step_down(x, y, v); ++k) {
+      ASSERT_LT(k, way.size());
+      EXPECT_EQ(map.center(x, y), way[k]);
+    }
+    EXPECT_EQ(k, way.size());
+  }
+  // At the goal it stops and leaves the cell as it was.
+  std::int32_t x = 0, y = 0;
+  double v = 0.0;
+  ASSERT_TRUE(f.descent_start({20.0, 35.0}, x, y, v));
+  const auto at = std::pair{x, y};
+  EXPECT_FALSE(f.step_down(x, y, v));
+  EXPECT_EQ((std::pair{x, y}), at);
+  EXPECT_EQ(v, 0.0);
+  EXPECT_FALSE(f.descent_start({50.0, 5.0}, x, y, v));  // outside the box
+}
+
+TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
+  // Against the rule it implements: no sample, half a cell apart along the segment, falls in a
+  // cell with a forbidden flag (its own or the swarm's layer's).
+  const Aabb bounds{{0.0, 0.0}, {60.0, 60.0}};
+  MemoryMap map(bounds, 0.25);
+  MapLayer layer;
+  std::mt19937_64 rng(9);
+  for (int k = 0; k < 400; ++k) {
+    const auto ix = static_cast<std::int32_t>(rng() % 240), iy = static_cast<std::int32_t>(rng() % 240);
+    if (k % 2 == 0) map.add(ix, iy, k % 4 == 0 ? kMapSolid : kMapSeen);
+    else layer.add({.ix = ix, .iy = iy, .flags = k % 3 == 0 ? kMapTight : kMapSeen});
+  }
+  map.set_overlay(&layer, 0xff);
+  auto brute = [&](Vec2 a, Vec2 b, std::uint8_t forbidden) {
+    const int n = static_cast<int>(std::max(1.0, std::ceil(distance(a, b) / 0.125)));
+    for (int k = 0; k <= n; ++k) {
+      const auto [ix, iy] = map.cell_of(a + (b - a) * (static_cast<double>(k) / n));
+      if (map.flags(ix, iy) & forbidden) return false;
+    }
+    return true;
+  };
+  int blocked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    auto point = [&] { return Vec2{static_cast<double>(rng() % 6000) * 0.01, static_cast<double>(rng() % 6000) * 0.01}; };
+    const Vec2 a = point();
+    const Vec2 b = k % 5 == 0 ? a + Vec2{0.3, 0.1} : point();
+    const std::uint8_t forbidden = kMapSolid | kMapTight;
+    ASSERT_EQ(map.clear_line(a, b, forbidden), brute(a, b, forbidden)) << k;
+    blocked += brute(a, b, forbidden) ? 0 : 1;
+  }
+  EXPECT_GT(blocked, 200);  // both answers are exercised
+  EXPECT_LT(blocked, 1800);
 }
 
 TEST(MemoryMap, ClearLineSeesOnlyUnflaggedCells) {

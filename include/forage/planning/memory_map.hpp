@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -55,9 +56,20 @@ class MemoryMap {
   std::int32_t width() const { return nx_; }
   std::int32_t height() const { return ny_; }
   bool inside(std::int32_t ix, std::int32_t iy) const { return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_; }
-  /// The cell that contains p, clamped to the grid.
-  std::pair<std::int32_t, std::int32_t> cell_of(Vec2 p) const;
-  Vec2 center(std::int32_t ix, std::int32_t iy) const;
+  /// The cell that contains p, clamped to the grid. (Inline: string pulling asks it for every
+  /// sample of every line.)
+  std::pair<std::int32_t, std::int32_t> cell_of(Vec2 p) const {
+    // Clamped in doubles, before the cast: a point far outside (p - range for a huge range)
+    // would overflow an int (issue 11.2).
+    auto index = [](double x, double lo, double res, std::int32_t n) {
+      const double i = std::floor((x - lo) / res);
+      return static_cast<std::int32_t>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
+    };
+    return {index(p.x, bounds_.min.x, resolution_, nx_), index(p.y, bounds_.min.y, resolution_, ny_)};
+  }
+  Vec2 center(std::int32_t ix, std::int32_t iy) const {
+    return {bounds_.min.x + (ix + 0.5) * resolution_, bounds_.min.y + (iy + 0.5) * resolution_};
+  }
 
   std::uint8_t flags(std::int32_t ix, std::int32_t iy) const;
   /// ORs flags into a cell; true when that set a flag the cell did not have, and then the cell,
@@ -212,6 +224,13 @@ class GoalField {
   /// The way down the field from p to the goal: cell centres, each the lowest neighbour of the
   /// one before, at most max_cells of them; empty when p's cell has no finite value.
   std::vector<Vec2> descent(Vec2 p, std::size_t max_cells) const;
+  /// descent() a cell at a time, for a caller that may stop early: the cell the way starts
+  /// from (p's) and its value; false when p lies outside the box.
+  bool descent_start(Vec2 p, std::int32_t& x, std::int32_t& y, double& v) const;
+  /// The way's next cell after (x, y), which holds v: its lowest neighbour, the first in row
+  /// order on a tie, when that is lower. False, and nothing changed, at the goal, at a cell
+  /// without a finite value, or where no neighbour is lower.
+  bool step_down(std::int32_t& x, std::int32_t& y, double& v) const;
 
  private:
   /// p's cell and its centre; true when the box holds the cell and the cell holds p.
