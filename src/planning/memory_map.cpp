@@ -135,10 +135,33 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
   const Tile* cached = nullptr;
   const MapLayer::Tile* cached_shared = nullptr;
   const auto shared_forbidden = static_cast<std::uint8_t>(forbidden & overlay_mask_);
+  // Sample k's cell is cell_of(a + (b - a) (k / n)), two divisions and two floors. A sum in
+  // cell units, u0 + k du, gives it for less wherever the sum lies safely inside a cell: it
+  // and cell_of()'s value each lie within a few rounding errors of the exact quotient, far less
+  // than the margin. Near a cell's edge (and outside the grid, where cell_of() clamps) the
+  // cell is cell_of()'s own, so every sample's cell is cell_of()'s to the bit.
+  const Vec2 d = b - a;
+  const double inv_res = 1.0 / resolution_;
+  const double ux0 = (a.x - bounds_.min.x) * inv_res, uy0 = (a.y - bounds_.min.y) * inv_res;
+  const double dux = d.x / n * inv_res, duy = d.y / n * inv_res;
+  const double margin =
+      1e-12 * (1.0 + (std::abs(a.x) + std::abs(a.y) + std::abs(d.x) + std::abs(d.y) + std::abs(bounds_.min.x) +
+                      std::abs(bounds_.min.y)) * inv_res);
+  auto fast_index = [margin](double u, std::int32_t cells, std::int32_t& i) {
+    if (!(u >= 0.0 && u < cells)) return false;
+    const auto t = static_cast<std::int32_t>(u);  // u >= 0: truncation is the floor
+    const double f = u - t;
+    if (!(f > margin && f < 1.0 - margin)) return false;
+    i = t;
+    return true;
+  };
   // Samples are half a cell apart: most fall in the cell before, already found clear.
   std::int32_t last_x = -1, last_y = -1;
   for (int k = k0; k <= k1; ++k) {
-    const auto [ix, iy] = cell_of(a + (b - a) * (static_cast<double>(k) / n));
+    std::int32_t ix = 0, iy = 0;
+    if (!fast_index(ux0 + k * dux, nx_, ix) || !fast_index(uy0 + k * duy, ny_, iy)) {
+      std::tie(ix, iy) = cell_of(a + d * (static_cast<double>(k) / n));
+    }
     if (ix == last_x && iy == last_y) continue;
     last_x = ix;
     last_y = iy;

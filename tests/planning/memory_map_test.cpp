@@ -220,14 +220,61 @@ TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
   int blocked = 0;
   for (int k = 0; k < 2000; ++k) {
     auto point = [&] { return Vec2{static_cast<double>(rng() % 6000) * 0.01, static_cast<double>(rng() % 6000) * 0.01}; };
-    const Vec2 a = point();
-    const Vec2 b = k % 5 == 0 ? a + Vec2{0.3, 0.1} : point();
+    // Short lines; lines along cells' edges and through their corners, where samples fall
+    // on an edge (clear_line's cheaper sum must then defer to cell_of()); and any line.
+    auto edge = [&] { return static_cast<double>(rng() % 240) * 0.25; };
+    Vec2 a = point();
+    Vec2 b = point();
+    if (k % 5 == 0) b = a + Vec2{0.3, 0.1};
+    if (k % 5 == 1) {
+      a = {edge(), edge()};
+      b = k % 3 == 0 ? Vec2{edge(), a.y} : (k % 3 == 1 ? Vec2{a.x, edge()} : a + Vec2{1.0, 1.0} * (edge() / 4.0));
+    }
     const std::uint8_t forbidden = kMapSolid | kMapTight;
     ASSERT_EQ(map.clear_line(a, b, forbidden), brute(a, b, forbidden)) << k;
     blocked += brute(a, b, forbidden) ? 0 : 1;
   }
   EXPECT_GT(blocked, 200);  // both answers are exercised
   EXPECT_LT(blocked, 1800);
+}
+
+TEST(MemoryMap, ClearLineFindsCellOfsCellsOnCellEdges) {
+  // Lines along the edges of flagged columns and rows, at a resolution no double holds
+  // exactly: whether a line meets a column then turns on the last bit of cell_of()'s quotient,
+  // which clear_line must match, not approximate.
+  const Aabb bounds{{-7.3, -7.3}, {52.7, 52.7}};
+  const double res = 0.1;
+  MemoryMap map(bounds, res);
+  for (std::int32_t m = 20; m < 600; m += 20) {
+    for (std::int32_t j = 0; j < 600; ++j) {
+      map.add(m, j, kMapSolid);
+      map.add(j, m + 1, kMapSolid);
+    }
+  }
+  auto brute = [&](Vec2 a, Vec2 b) {
+    const int n = static_cast<int>(std::max(1.0, std::ceil(distance(a, b) / (0.5 * res))));
+    for (int k = 0; k <= n; ++k) {
+      const auto [ix, iy] = map.cell_of(a + (b - a) * (static_cast<double>(k) / n));
+      if (map.flags(ix, iy) & kMapSolid) return false;
+    }
+    return true;
+  };
+  int lines = 0, clear = 0;
+  for (std::int32_t m = 1; m < 599; ++m) {
+    const double edge = bounds.min.x + m * res;
+    for (const double shift : {0.0, 1e-15, -1e-15, 3e-15}) {
+      const Vec2 along_x[2] = {{edge + shift, 1.05}, {edge + shift, 1.95}};  // within one row band
+      const Vec2 along_y[2] = {{3.05, edge + shift}, {4.15, edge + shift}};
+      for (const Vec2* l : {along_x, along_y}) {
+        const bool want = brute(l[0], l[1]);
+        ASSERT_EQ(map.clear_line(l[0], l[1], kMapSolid), want) << m << " " << shift;
+        ++lines;
+        clear += want ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(clear, lines / 4);  // both answers are exercised
+  EXPECT_LT(clear, lines);
 }
 
 TEST(MemoryMap, ClearLineSeesOnlyUnflaggedCells) {
