@@ -74,8 +74,11 @@ void BM_SwarmMemory(benchmark::State& state) {
   state.counters["bytes_per_robot"] = static_cast<double>(sim.planner_memory_bytes()) / static_cast<double>(robots);
 }
 // A fixed number of ticks: fields are repaired or made anew every few seconds, not every tick,
-// so a few ticks would not show their cost.
+// so a few ticks would not show their cost. The first 100 after the 20 are the start, when every
+// robot's first field meets the swarm's first views and most refreshes are new fields; in 600
+// (30 s), from the 10th second on, repairs outnumber new fields three to one, as on a long run.
 BENCHMARK(BM_SwarmMemory)->Arg(1000)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SwarmMemory)->Arg(1000)->Iterations(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SwarmMemory)->Arg(10000)->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same at constant density: the world's side grows with sqrt(robots), so that each robot

@@ -419,7 +419,6 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   cut(rx, x0_, w_);
   cut(ry, y0_, h_);
   cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
-  const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
   gx_ = gx;
   gy_ = gy;
   rule_ = rule;
@@ -429,8 +428,11 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   unknown_cost_ = unknown_cost;
   load_flags(map, vos, flags_);
   load_costs();
-  value_.assign(n, kInfinity);
+  solve();
+}
 
+void GoalField::solve() {
+  value_.assign(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), kInfinity);
   // Dijkstra from the goal cell, which is a source whatever it holds (the goal is in free space;
   // its cell may still touch an obstacle's margin); or from the sides cut off.
   thread_local std::vector<Item> sources;
@@ -779,6 +781,13 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     if (supported) continue;
     lost[k] = 1;
     lost_cells.push_back(k);
+    // Each lost cell costs a look at its in-steps twice and its out-steps once: past a
+    // share of the box, Dijkstra over the whole box anew costs less, for the same values (the
+    // field is the one solution of its equations, whatever the order it is found in).
+    if (lost_cells.size() > value_.size() / kLossForNewField) {
+      solve();
+      return true;
+    }
     for_each_neighbour(x, y, w_, h_, +1, [&](int, std::int32_t, std::int32_t, std::uint32_t nk) {
       if (!lost[nk] && std::isfinite(value_[nk])) check.push_back(nk);
     });

@@ -57,11 +57,19 @@ TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
     std::vector<VirtualObstacle> vos;
     GoalField repaired;
     repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
-    for (int round = 0; round < 4; ++round) {
-      // Dearer, blocked and cheaper ground, a virtual obstacle, and closed ways opened again.
+    for (int round = 0; round < 5; ++round) {
+      // Dearer, blocked and cheaper ground, a virtual obstacle, and closed ways opened again;
+      // then a wall round the robot with one gap, which most values hung on: update() then
+      // solves the box anew rather than repair it.
       scatter(map, rng, 15, robot, 12.0);
       if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
       if (round == 2) map.clear_closed();
+      if (round == 4) {
+        for (int k = 0; k < 400; ++k) {
+          const auto [ix, iy] = map.cell_of(robot + from_angle(k * 0.0157) * 4.0);
+          if (k > 20) map.add(ix, iy, kMapRoomy | kMapTight | kMapSolid);
+        }
+      }
       ASSERT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
       GoalField fresh;
       fresh.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);

@@ -197,7 +197,8 @@ class GoalField {
                double window = kInfinity, double unknown_cost = 1.0);
 
   /// Brings the field up to date with map and vos (changed since compute() or the last update)
-  /// over the same box, goal, rule and costs, repairing only the cells whose value changes:
+  /// over the same box, goal, rule and costs, repairing only the cells whose value changes
+  /// (or, once more than 1/kLossForNewField of them lost their values, solving the box anew):
   /// the same values as compute() would give now (issue 14.4). False, and the field unchanged,
   /// when more than max_changes cells changed (compute() anew is then cheaper) or there is no
   /// field of this map to update.
@@ -260,6 +261,12 @@ class GoalField {
   void relax_from(std::uint32_t k, std::vector<Item>& out);
   /// Dijkstra from sources, cells already holding their values; sources is used up.
   void propagate(std::vector<Item>& sources);
+  /// Every value of the box anew, from the seeds, with the flags and costs loaded.
+  void solve();
+  /// update() gives up repairing, and solves the box anew, once more than the box's cells
+  /// divided by this lost their values: an eighth, the cheaper way on BM_SwarmMemory (a
+  /// quarter and a half were slower).
+  static constexpr std::size_t kLossForNewField = 8;
 
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
