@@ -845,8 +845,8 @@ std::vector<Vec2> GoalField::descent(Vec2 p, std::size_t max_cells) const {
 }
 
 bool GoalField::descent_start(Vec2 p, std::int32_t& x, std::int32_t& y, double& v) const {
-  if (!covers(p)) return false;
-  std::tie(x, y) = map_->cell_of(p);
+  Vec2 c;
+  if (!locate(p, x, y, c)) return false;
   v = cell_value(x, y);
   return true;
 }
