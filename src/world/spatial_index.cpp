@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace forage {
@@ -25,10 +26,15 @@ std::int64_t clamp_cell(double raw, std::int64_t n) {
 
 }  // namespace
 
-GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item)
+GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item,
+                     std::span<const std::uint32_t> labels)
     : boxes_(boxes.begin(), boxes.end()), cell_size_(cell_size) {
   assert(cell_size > 0.0 && "GridIndex cell_size must be > 0");
   assert(boxes.size() < std::numeric_limits<std::uint32_t>::max());
+  assert((labels.empty() || labels.size() == boxes.size()) && "GridIndex: one label per box");
+  assert(std::adjacent_find(labels.begin(), labels.end(), std::greater_equal<>()) == labels.end() &&
+         "GridIndex labels must increase");
+  if (labels.size() == boxes.size()) labels_.assign(labels.begin(), labels.end());
   if (!(cell_size_ > 0.0)) cell_size_ = 1.0;
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -82,7 +88,6 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
   const std::size_t cells = static_cast<std::size_t>(nx_ * ny_);
   cell_start_.assign(cells + 1, 0);
   std::vector<bool> binned(boxes_.size(), false);
-  std::vector<std::uint8_t> single_cell(boxes_.size(), 0);  // 1: item i is binned in one cell only
   for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
     const Aabb& b = boxes_[i];
     if (!is_finite(b)) {
@@ -96,7 +101,6 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
       continue;
     }
     binned[i] = true;
-    single_cell[i] = span == 1;
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) ++cell_start_[cell_key(cx, cy) + 1];
   }
@@ -104,79 +108,121 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
     assert(cell_start_[c + 1] <= std::numeric_limits<std::uint32_t>::max() - cell_start_[c]);
     cell_start_[c + 1] += cell_start_[c];
   }
-  cell_items_.resize(cell_start_[cells]);
+  entries_.resize(cell_start_[cells]);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
     if (!binned[i]) continue;
-    const CellRange r = range_of(boxes_[i]);
-    for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
-      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) cell_items_[fill[cell_key(cx, cy)]++] = i;
-  }
-  // The boxes again, in cell order and by coordinate: a query reads its cells' entries
-  // contiguously instead of through the index array into boxes_ (issue 14: that load was a
-  // third of the query's time at 5,000 discs).
-  const std::size_t entries = cell_items_.size();
-  cell_lo_x_.resize(entries);
-  cell_lo_y_.resize(entries);
-  cell_hi_x_.resize(entries);
-  cell_hi_y_.resize(entries);
-  cell_single_.resize(entries);
-  for (std::size_t k = 0; k < entries; ++k) {
-    const std::uint32_t i = cell_items_[k];
-    cell_lo_x_[k] = boxes_[i].min.x;
-    cell_lo_y_[k] = boxes_[i].min.y;
-    cell_hi_x_[k] = boxes_[i].max.x;
-    cell_hi_y_[k] = boxes_[i].max.y;
-    cell_single_[k] = single_cell[i];
+    // The box again in each of its cells, by coordinate: a query reads its cells' entries
+    // contiguously instead of through the index array into boxes_ (issue 14: that load was a
+    // third of the query's time at 5,000 discs).
+    const Aabb& b = boxes_[i];
+    const CellRange r = range_of(b);
+    for (std::int64_t cy = r.y0; cy <= r.y1; ++cy) {
+      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) {
+        entries_[fill[cell_key(cx, cy)]++] = {b.min.x, b.min.y, b.max.x, b.max.y, label(i),
+                                              static_cast<std::uint8_t>((cx == r.x0 ? 1 : 0) | (cy == r.y0 ? 2 : 0))};
+      }
+    }
   }
 }
 
-std::int64_t GridIndex::cell_key(std::int64_t cx, std::int64_t cy) const { return cy * nx_ + cx; }
+bool GridIndex::cell_range(const Aabb& q, std::int64_t& x0, std::int64_t& x1, std::int64_t& y0,
+                           std::int64_t& y1) const {
+  if (nx_ == 0) return false;
+  const double rx0 = raw_cell(q.min.x, origin_.x, cell_size_);
+  const double rx1 = raw_cell(q.max.x, origin_.x, cell_size_);
+  const double ry0 = raw_cell(q.min.y, origin_.y, cell_size_);
+  const double ry1 = raw_cell(q.max.y, origin_.y, cell_size_);
+  if (!(rx1 >= 0.0 && ry1 >= 0.0 && rx0 <= static_cast<double>(nx_ - 1) && ry0 <= static_cast<double>(ny_ - 1)))
+    return false;
+  x0 = clamp_cell(rx0, nx_);
+  x1 = clamp_cell(rx1, nx_);
+  y0 = clamp_cell(ry0, ny_);
+  y1 = clamp_cell(ry1, ny_);
+  return true;
+}
+
+// Both queries visit the cells of their box and report an item from one cell only: the cell
+// of the lower-left corner of the item's overlap with the box (see the header). That corner
+// is (max(item.min.x, q.min.x), max(item.min.y, q.min.y)), and finding a cell is monotonic, so
+// its cell is (max(item's first column, x0), max(item's first row, y0)): in cell (cx, cy), with
+// cx >= x0 and the item binned there, the first of those holds if cx is the item's first
+// column or cx == x0, and likewise for rows. `need` holds the bits that the entry's
+// `first` must have: none in the box's first column and row.
+template <class Keep>
+void GridIndex::visit_cells(const Aabb& q, std::vector<std::uint32_t>& out, Keep&& keep) const {
+  std::int64_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  if (!cell_range(q, x0, x1, y0, y1)) return;
+  // A query far from the last one finds its cells in no cache: first the rows' bounds, each an
+  // independent load, and a prefetch of each row's entries as soon as its bounds are known, so
+  // that the rows' misses overlap instead of coming one after another. (A few lines suffice: a
+  // sensing query has a handful of rows; a huge one reads its entries in order anyway.)
+  constexpr std::size_t kPrefetchLines = 64;
+  std::size_t lines = 0;
+  std::size_t room = 0;
+  for (std::int64_t cy = y0; cy <= y1; ++cy) {
+    const std::uint32_t first = cell_start_[cell_key(x0, cy)];
+    const std::uint32_t last = cell_start_[cell_key(x1, cy) + 1];
+    room += last - first;
+    const char* a = reinterpret_cast<const char*>(entries_.data() + first);
+    const char* end = reinterpret_cast<const char*>(entries_.data() + last);
+    if (a < end && lines++ < kPrefetchLines) __builtin_prefetch(a);
+  }
+  // Room for every entry met, so that each is written without a branch and kept or not by
+  // the count alone.
+  std::size_t n = out.size();
+  out.resize(n + room);
+  for (std::int64_t cy = y0; cy <= y1; ++cy) {
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      const std::int64_t c = cell_key(cx, cy);
+      const unsigned need = (cx != x0 ? 1u : 0u) | (cy != y0 ? 2u : 0u);
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const Entry& e = entries_[k];
+        out[n] = e.label;
+        n += static_cast<std::size_t>(keep(e) & ((e.first & need) == need));
+      }
+    }
+  }
+  out.resize(n);
+}
 
 void GridIndex::query(const Aabb& q, std::vector<std::uint32_t>& out) const {
   out.clear();
   // An inverted box (or a NaN) is empty; overlaps() alone would not say so.
   if (!(q.min.x <= q.max.x && q.min.y <= q.max.y)) return;
-  if (nx_ > 0) {
-    const double rx0 = raw_cell(q.min.x, origin_.x, cell_size_);
-    const double rx1 = raw_cell(q.max.x, origin_.x, cell_size_);
-    const double ry0 = raw_cell(q.min.y, origin_.y, cell_size_);
-    const double ry1 = raw_cell(q.max.y, origin_.y, cell_size_);
-    const bool touches_grid = rx1 >= 0.0 && ry1 >= 0.0 && rx0 <= static_cast<double>(nx_ - 1) &&
-                              ry0 <= static_cast<double>(ny_ - 1);
-    if (touches_grid) {
-      const std::int64_t x0 = clamp_cell(rx0, nx_), x1 = clamp_cell(rx1, nx_);
-      const std::int64_t y0 = clamp_cell(ry0, ny_), y1 = clamp_cell(ry1, ny_);
-      for (std::int64_t cy = y0; cy <= y1; ++cy) {
-        for (std::int64_t cx = x0; cx <= x1; ++cx) {
-          const std::int64_t c = cell_key(cx, cy);
-          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            // overlaps(box, q), from the cell-ordered arrays: the four tests in one branch, not
-            // four a random layout would mispredict.
-            const bool overlap = (cell_lo_x_[k] <= q.max.x) & (q.min.x <= cell_hi_x_[k]) &
-                                 (cell_lo_y_[k] <= q.max.y) & (q.min.y <= cell_hi_y_[k]);
-            if (!overlap) continue;
-            const std::uint32_t i = cell_items_[k];
-            // An item in one cell only is met once; no need for the test below (a hot path).
-            if (cell_single_[k]) {
-              out.push_back(i);
-              continue;
-            }
-            // Report only from the cell of the overlap's lower-left corner (see header).
-            const double lx = std::max(cell_lo_x_[k], q.min.x);
-            const double ly = std::max(cell_lo_y_[k], q.min.y);
-            if (clamp_cell(raw_cell(lx, origin_.x, cell_size_), nx_) == cx &&
-                clamp_cell(raw_cell(ly, origin_.y, cell_size_), ny_) == cy) {
-              out.push_back(i);
-            }
-          }
-        }
-      }
-    }
-  }
+  // overlaps(box, q), from the cell-ordered arrays.
+  visit_cells(q, out, [&](const Entry& e) {
+    return (e.lo_x <= q.max.x) & (q.min.x <= e.hi_x) & (e.lo_y <= q.max.y) & (q.min.y <= e.hi_y);
+  });
   for (const std::uint32_t i : overflow_)
-    if (overlaps(boxes_[i], q)) out.push_back(i);
+    if (overlaps(boxes_[i], q)) out.push_back(label(i));
   // One cell's items are in item order already: most small queries need no sort.
+  if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
+}
+
+namespace {
+
+// The squared distance from p to the box [lo, hi], as World's sensing has always taken it.
+double box_distance2(Vec2 p, double lo_x, double lo_y, double hi_x, double hi_y) {
+  const double dx = std::max({lo_x - p.x, 0.0, p.x - hi_x});
+  const double dy = std::max({lo_y - p.y, 0.0, p.y - hi_y});
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
+void GridIndex::query_disc(Vec2 p, double r, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  if (!(r >= 0.0) || !is_finite(p)) return;
+  const double r2 = r * r;
+  // An item within r of p lies in a cell of the square round the disc, so every such item is
+  // met; one that is met but lies beyond r is dropped by the distance alone.
+  visit_cells({{p.x - r, p.y - r}, {p.x + r, p.y + r}}, out,
+              [&](const Entry& e) { return box_distance2(p, e.lo_x, e.lo_y, e.hi_x, e.hi_y) <= r2; });
+  for (const std::uint32_t i : overflow_) {
+    const Aabb& b = boxes_[i];
+    if (box_distance2(p, b.min.x, b.min.y, b.max.x, b.max.y) <= r2) out.push_back(label(i));
+  }
   if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
 }
 

@@ -43,16 +43,16 @@ World::World(Aabb bounds, std::vector<Obstacle> obstacles, double cell_size)
     : bounds_(bounds), obstacles_(std::move(obstacles)) {
   assert(cell_size >= 0.0 && "World cell_size must be >= 0 (0 = automatic)");
   std::vector<Aabb> boxes;
+  std::vector<std::uint32_t> static_ids;  // the grid reports the static obstacles' indices
   for (std::uint32_t i = 0; i < obstacles_.size(); ++i) {
     if (obstacles_[i].is_moving()) {
       moving_ids_.push_back(i);
     } else {
-      static_ids_.push_back(i);
+      static_ids.push_back(i);
       boxes.push_back(bounding_box(obstacles_[i].shape));
     }
   }
-  static_index_ = GridIndex(boxes, cell_size > 0.0 ? cell_size : auto_cell_size(boxes));
-  static_boxes_ = std::move(boxes);
+  static_index_ = GridIndex(boxes, cell_size > 0.0 ? cell_size : auto_cell_size(boxes), 64, static_ids);
 }
 
 SurfacePoint World::closest_point(std::uint32_t i, Vec2 p, double t) const {
@@ -73,14 +73,13 @@ double World::signed_distance(std::uint32_t i, Vec2 p, double t) const {
 
 namespace {
 
-// The grid's query box for "signed distance <= range". A surface point within range of p
-// lies in the obstacle's box, so that box overlaps [p - range, p + range]; a negative range
-// (p deep inside) still needs p itself in the box. The small margin absorbs the rounding of
-// a surface point computed a last bit outside its own bounding box.
-Aabb query_box(Vec2 p, double range) {
+// How far from p the grid looks for "signed distance <= range". A surface point within range
+// of p lies in the obstacle's box, so that box comes within range of p; a negative range (p
+// deep inside) still needs p itself in the box. The small margin absorbs the rounding of a
+// surface point computed a last bit outside its own bounding box.
+double grid_reach(Vec2 p, double range) {
   const double r = std::max(range, 0.0);
-  const double margin = 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y) + r);
-  return inflated({p, p}, r + margin);
+  return r + 1e-9 * (1.0 + std::abs(p.x) + std::abs(p.y) + r);
 }
 
 }  // namespace
@@ -92,20 +91,9 @@ void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out)
 }
 
 void World::static_near(Vec2 p, double reach, std::vector<std::uint32_t>& out) const {
-  const Aabb box = query_box(p, reach);
-  static_index_.query(box, out);
-  // The index answers for a square; keep what lies within the disc (the box's margin too): a
-  // third of the square's items are in its corners. Grid items are in obstacle order
-  // (static_ids_ increases), so the list stays sorted.
-  const double r = 0.5 * (box.max.x - box.min.x);
-  std::size_t kept = 0;
-  for (const std::uint32_t k : out) {
-    const Aabb& b = static_boxes_[k];
-    const double dx = std::max({b.min.x - p.x, 0.0, p.x - b.max.x});
-    const double dy = std::max({b.min.y - p.y, 0.0, p.y - b.max.y});
-    if (dx * dx + dy * dy <= r * r) out[kept++] = static_ids_[k];
-  }
-  out.resize(kept);
+  // The disc, not its square: a third of the square's items are in its corners. The grid
+  // reports obstacle indices, in order.
+  static_index_.query_disc(p, grid_reach(p, reach), out);
 }
 
 void World::query_among(Vec2 p, double range, double t, std::span<const std::uint32_t> statics,
@@ -139,8 +127,8 @@ RayHit World::ray_cast(Vec2 p, Vec2 u, double range, double t) const {
     const double s = ray_shape(obstacles_[i].shape, origin, u, std::min(range, best.distance));
     if (s < best.distance || (s == best.distance && i < best.index)) best = {s, i};
   };
-  static_index_.walk_ray(p, u, range, [&](std::uint32_t k) {
-    consider(static_ids_[k], p);
+  static_index_.walk_ray(p, u, range, [&](std::uint32_t i) {
+    consider(i, p);
     return best.distance;
   });
   for (const std::uint32_t i : moving_ids_) consider(i, p - offset(i, t));
@@ -149,8 +137,7 @@ RayHit World::ray_cast(Vec2 p, Vec2 u, double range, double t) const {
 
 double World::clearance(Vec2 p, double range, double t) const {
   std::vector<std::uint32_t>& ids = grid_scratch();
-  static_index_.query(query_box(p, range), ids);
-  for (std::uint32_t& k : ids) k = static_ids_[k];
+  static_index_.query_disc(p, grid_reach(p, range), ids);
   return clearance_among(p, range, t, ids);
 }
 

@@ -1,14 +1,18 @@
 // GridIndex against brute force (nanoflann's oracle style): every query must return exactly
-// the items whose box overlaps it, each once, in increasing order. The comparison is exact:
-// both sides use the same overlaps() test.
+// the items whose box overlaps it, each once, in increasing order; every disc query, exactly
+// the items whose box comes within its radius. The comparison is exact: both sides use the
+// same tests.
 
 #include "forage/world/spatial_index.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace forage {
@@ -19,6 +23,18 @@ std::vector<std::uint32_t> brute_force(const std::vector<Aabb>& boxes, const Aab
   if (!(q.min.x <= q.max.x && q.min.y <= q.max.y)) return out;
   for (std::uint32_t i = 0; i < boxes.size(); ++i)
     if (overlaps(boxes[i], q)) out.push_back(i);
+  return out;
+}
+
+// The items whose box's nearest point to p lies within r, as World's sensing states it.
+std::vector<std::uint32_t> brute_force_disc(const std::vector<Aabb>& boxes, Vec2 p, double r) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+    const Aabb& b = boxes[i];
+    const double dx = std::max({b.min.x - p.x, 0.0, p.x - b.max.x});
+    const double dy = std::max({b.min.y - p.y, 0.0, p.y - b.max.y});
+    if (dx * dx + dy * dy <= r * r) out.push_back(i);
+  }
   return out;
 }
 
@@ -65,6 +81,12 @@ void check_queries(const GridIndex& index, const std::vector<Aabb>& boxes, std::
     index.query(q, got);
     ASSERT_EQ(got, brute_force(boxes, q)) << "query " << k << " [" << q.min.x << ", " << q.min.y
                                           << "] - [" << q.max.x << ", " << q.max.y << "]";
+    // The disc round the box's centre through its nearer sides.
+    const Vec2 c = 0.5 * (q.min + q.max);
+    const double r = 0.5 * std::min(q.max.x - q.min.x, q.max.y - q.min.y);
+    got = {54321};
+    index.query_disc(c, r, got);
+    ASSERT_EQ(got, brute_force_disc(boxes, c, r)) << "disc " << k << " (" << c.x << ", " << c.y << ") r " << r;
   }
 }
 
@@ -109,7 +131,61 @@ TEST(GridIndex, LatticeBoxesOnCellBoundaries) {
       const Aabb q{lo, lo + Vec2{static_cast<double>(len(rng)), static_cast<double>(len(rng))}};
       index.query(q, got);
       ASSERT_EQ(got, brute_force(boxes, q)) << "cell " << cell << " query " << k;
+      // A disc on a lattice point with a whole radius touches box edges exactly, and its
+      // square's sides lie on cell boundaries.
+      const double r = static_cast<double>(len(rng));
+      index.query_disc(lo, r, got);
+      ASSERT_EQ(got, brute_force_disc(boxes, lo, r)) << "cell " << cell << " disc " << k;
     }
+  }
+}
+
+TEST(GridIndex, DiscQueriesOfNoDisc) {
+  const std::vector<Aabb> boxes = random_boxes(41, 200);
+  const GridIndex index(boxes, 2.0);
+  std::vector<std::uint32_t> got = {7};
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [p, r] : {std::pair{Vec2{0, 0}, -1.0}, std::pair{Vec2{0, 0}, kNaN}, std::pair{Vec2{kNaN, 0}, 5.0},
+                             std::pair{Vec2{1e6, 1e6}, 5.0}}) {
+    index.query_disc(p, r, got);
+    EXPECT_TRUE(got.empty()) << p.x << ", " << p.y << " r " << r;
+  }
+  // A radius of 0 finds the boxes that hold p; an infinite one, every box.
+  const Vec2 p = 0.5 * (boxes[3].min + boxes[3].max);
+  index.query_disc(p, 0.0, got);
+  EXPECT_EQ(got, brute_force_disc(boxes, p, 0.0));
+  EXPECT_TRUE(std::find(got.begin(), got.end(), 3u) != got.end());
+  index.query_disc(p, std::numeric_limits<double>::infinity(), got);
+  EXPECT_EQ(got.size(), boxes.size());
+}
+
+TEST(GridIndex, ReportsLabels) {
+  // Labels stand in for the items in every answer, in the same order; the overflow list's
+  // items too (max_cells_per_item 4 sends the big boxes there).
+  const std::vector<Aabb> boxes = random_boxes(51, 300);
+  std::vector<std::uint32_t> labels(boxes.size());
+  for (std::uint32_t i = 0; i < labels.size(); ++i) labels[i] = 3 * i + 7;
+  const GridIndex plain(boxes, 1.5, 4), labelled(boxes, 1.5, 4, labels);
+  std::mt19937_64 rng(52);
+  std::vector<std::uint32_t> want, got;
+  for (int k = 0; k < 300; ++k) {
+    const Aabb q = random_box(rng, 80.0, 20.0);
+    plain.query(q, want);
+    for (std::uint32_t& i : want) i = labels[i];
+    labelled.query(q, got);
+    ASSERT_EQ(got, want) << k;
+    const Vec2 c = q.min;
+    plain.query_disc(c, 7.0, want);
+    for (std::uint32_t& i : want) i = labels[i];
+    labelled.query_disc(c, 7.0, got);
+    ASSERT_EQ(got, want) << k;
+    // A ray visits the same items, as labels.
+    const Vec2 u = from_angle(0.37 * k);
+    want.clear();
+    got.clear();
+    plain.walk_ray(c, u, 40.0, [&](std::uint32_t i) { want.push_back(labels[i]); return 40.0; });
+    labelled.walk_ray(c, u, 40.0, [&](std::uint32_t i) { got.push_back(i); return 40.0; });
+    ASSERT_EQ(got, want) << k;
   }
 }
 

@@ -72,10 +72,8 @@ class World {
  private:
   Aabb bounds_;
   std::vector<Obstacle> obstacles_;
-  std::vector<std::uint32_t> static_ids_;  // grid item k is obstacle static_ids_[k]
-  std::vector<Aabb> static_boxes_;         // and its box
   std::vector<std::uint32_t> moving_ids_;
-  GridIndex static_index_;
+  GridIndex static_index_;  // the static obstacles, labelled with their indices
 };
 
 }  // namespace forage
