@@ -57,8 +57,9 @@ std::span<const std::uint32_t> RobotNeighbourList::around(const RobotBodies& bod
   // Both ends may have moved: this robot from the centre, the other by the drift at most.
   const double keep = skin_ * (1.0 - 1e-6);
   if (range != range_ || bodies.epoch != epoch_ || !(distance(p, centre_) + (bodies.drift - drift_at_) <= keep)) {
-    bodies.index.query(inflated(Aabb{p, p}, range + skin_), robots_);
-    for (std::uint32_t& k : robots_) k = bodies.running[k];  // running is in robot order
+    // The bodies whose box comes within range + skin: a robot that can reach within range of
+    // p before the list is taken again was that near when it was taken.
+    bodies.index.query_disc(p, range + skin_, robots_);
     centre_ = p;
     range_ = range;
     drift_at_ = bodies.drift;
@@ -175,7 +176,7 @@ void RobotBodies::rebuild(const Scenario& scenario) {
   if (!(moved < std::numeric_limits<double>::infinity())) joined = true;
   drift += moved;
   if (joined) ++epoch;
-  index = GridIndex(boxes, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius));
+  index = GridIndex(boxes, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius), 64, running);
 }
 
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,
@@ -246,8 +247,7 @@ LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const W
         met = {.kind = SensedKind::Boundary, .id = e};
       }
     }
-    bodies.index.walk_ray(p, u, std::min(d, s.range), [&](std::uint32_t m) {
-      const std::uint32_t j = bodies.running[m];
+    bodies.index.walk_ray(p, u, std::min(d, s.range), [&](std::uint32_t j) {
       if (j == i) return d;
       const Circle& c = std::get<Circle>(bodies.discs[j]);
       const double hit_at = ray_capsule(p, u, {c.center, c.center, c.radius});

@@ -91,8 +91,7 @@ bool Simulation::step() {
     const std::uint32_t i = running[k];
     const Vec2 c = agents_[i].state.pose.position;
     bodies_.index.query({{c.x - grow, c.y - grow}, {c.x + grow, c.y + grow}}, near);
-    for (std::uint32_t m : near) {
-      const std::uint32_t j = running[m];
+    for (const std::uint32_t j : near) {
       if (j != i && bodies_overlap(agents_[i].state.pose.position, agents_[j].state.pose.position, r)) {
         agents_[i].collided = true;  // each robot marks only itself: the pair is symmetric
       }

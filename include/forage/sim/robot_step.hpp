@@ -150,8 +150,8 @@ struct RobotBodies {
   std::vector<Shape> discs;
   std::vector<Vec2> velocities;
   std::vector<std::uint8_t> in_world;
-  std::vector<std::uint32_t> running;  ///< the robots in the world, item k of index
-  GridIndex index;
+  std::vector<std::uint32_t> running;  ///< the robots in the world, in robot order
+  GridIndex index;                     ///< of running's bodies, labelled with the robots' indices
   /// The sum, over the rebuilds, of the largest distance a body in the world moved since the
   /// last one [m]: no two bodies have closed in on each other by more than twice its growth.
   double drift = 0.0;
