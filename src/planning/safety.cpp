@@ -1,8 +1,10 @@
 #include "forage/planning/safety.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "forage/robot/diff_drive.hpp"
@@ -162,28 +164,53 @@ void StepGuard::apply(const Observation& obs, PlanStep& out) {
 
 namespace {
 
+/// The moving obstacles of obs, nearest first: the order in which a least clearance is found
+/// soonest, so that a caller that wants only more than a floor stops soonest, and far ones are
+/// passed by the least so far. (A least is the same in any order: min is exact.)
+void movers_nearest_first(const Observation& obs, std::vector<const SensedObstacle*>& out) {
+  out.clear();
+  for (const SensedObstacle& o : obs.obstacles)
+    if (is_moving(o)) out.push_back(&o);
+  // A NaN distance sorts last (the order must be strict and weak).
+  auto key = [](const SensedObstacle* o) {
+    return o->surface.distance == o->surface.distance ? o->surface.distance : std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const SensedObstacle* a, const SensedObstacle* b) { return key(a) < key(b); });
+}
+
 /// The least clearance over [0, horizon] of a body that drives from p straight to c at speed,
-/// then stands, to the moving obstacles, each moved on at its velocity. Once it is at most
-/// floor, some value at most floor: the caller wants only more. At least ceiling, some value at
-/// least ceiling: the caller wants to know only that.
-double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double speed, double horizon,
+/// then stands, to the moving obstacles (movers_nearest_first()), each moved on at its velocity.
+/// Once it is at most floor, some value at most floor: the caller wants only more. At least
+/// ceiling, some value at least ceiling: the caller wants to know only that.
+double moving_clearance_on_way(const Observation& obs, std::span<const SensedObstacle* const> movers, Vec2 p,
+                               Vec2 c, double speed, double horizon,
                                double floor = -std::numeric_limits<double>::infinity(),
                                double ceiling = std::numeric_limits<double>::infinity()) {
   constexpr int kSamples = 20;
   const double arrive = distance(p, c) / speed;
   // The farthest the body gets on the way from where the obstacles' surfaces were measured.
   const double reach = distance(obs.pose.position, p) + distance(p, c);
+  // The body's samples on the way, the same for every obstacle.
+  std::array<double, kSamples + 1> at;
+  std::array<Vec2, kSamples + 1> body;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double t = horizon * k / kSamples;
+    at[k] = t;
+    body[k] = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;
+  }
   double least = std::numeric_limits<double>::infinity();
-  for (const SensedObstacle& o : obs.obstacles) {
-    if (!is_moving(o)) continue;
+  for (const SensedObstacle* o : movers) {
     // On the way, the body is at most `reach` from the robot's centre and the obstacle moves at
     // most |v| horizon: in its frame, the body stays within both of where it was measured. What
     // cannot come within the least so far (or the ceiling) cannot change the least below it.
-    if (!may_come_within(o, reach + norm(o.velocity) * horizon, std::min(least, ceiling) + obs.robot_radius)) continue;
+    if (!may_come_within(*o, reach + norm(o->velocity) * horizon, std::min(least, ceiling) + obs.robot_radius)) continue;
+    const Circle* disc = std::get_if<Circle>(o->shape);
     for (int k = 0; k <= kSamples; ++k) {
-      const double t = horizon * k / kSamples;
-      const Vec2 q = arrive > 0.0 ? p + (c - p) * std::min(t / arrive, 1.0) : c;
-      least = std::min(least, surface_distance(o, q - o.velocity * t) - obs.robot_radius);
+      // surface_distance(*o, q) of q = body[k] - v t; for a disc (every robot), its
+      // expression inline, to the bit.
+      const Vec2 q = body[k] - o->velocity * at[k];
+      const double d = disc != nullptr ? norm((q - o->offset) - disc->center) - disc->radius : surface_distance(*o, q);
+      least = std::min(least, d - obs.robot_radius);
       if (least <= floor) return least;
     }
   }
@@ -193,22 +220,18 @@ double moving_clearance_on_way(const Observation& obs, Vec2 p, Vec2 c, double sp
 }  // namespace
 
 double moving_threat(const Observation& obs, Vec2 p, double horizon) {
-  return moving_clearance_on_way(obs, p, p, 1.0, horizon);
+  thread_local std::vector<const SensedObstacle*> movers;
+  movers_nearest_first(obs, movers);
+  return moving_clearance_on_way(obs, movers, p, p, 1.0, horizon);
 }
-
-namespace {
-
-/// moving_threat() where it is below keep; at least keep where it is not.
-double moving_threat_below(const Observation& obs, Vec2 p, double horizon, double keep) {
-  return moving_clearance_on_way(obs, p, p, 1.0, horizon, -std::numeric_limits<double>::infinity(), keep);
-}
-
-}  // namespace
 
 std::optional<Vec2> evade(const Observation& obs, double step, double keep, const Scale& scale) {
   const double horizon = 10.0 * scale.body_time();
   const Vec2 p = obs.pose.position;
-  const double staying = moving_threat_below(obs, p, horizon, keep);
+  thread_local std::vector<const SensedObstacle*> movers;
+  movers_nearest_first(obs, movers);
+  // moving_threat() where it is below keep; at least keep where it is not.
+  const double staying = moving_clearance_on_way(obs, movers, p, p, 1.0, horizon, -std::numeric_limits<double>::infinity(), keep);
   if (staying >= keep) return std::nullopt;
   constexpr int kDirections = 36;
   std::optional<Vec2> best;
@@ -229,7 +252,7 @@ std::optional<Vec2> evade(const Observation& obs, double step, double keep, cons
       }
     }
     if (!safe) continue;
-    const double clearance = moving_clearance_on_way(obs, p, c, scale.max_speed, horizon, best_clearance + 1e-9);
+    const double clearance = moving_clearance_on_way(obs, movers, p, c, scale.max_speed, horizon, best_clearance + 1e-9);
     if (clearance > best_clearance + 1e-9) {
       best = c;
       best_clearance = clearance;
