@@ -154,19 +154,18 @@ void GridIndex::visit_cells(const Aabb& q, std::vector<std::uint32_t>& out, Keep
   std::int64_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   if (!cell_range(q, x0, x1, y0, y1)) return;
   // A query far from the last one finds its cells in no cache: first the rows' bounds, each an
-  // independent load, and a prefetch of each row's entries as soon as its bounds are known, so
-  // that the rows' misses overlap instead of coming one after another. (A few lines suffice: a
-  // sensing query has a handful of rows; a huge one reads its entries in order anyway.)
-  constexpr std::size_t kPrefetchLines = 64;
-  std::size_t lines = 0;
+  // independent load, and a prefetch of each row's first entries as soon as its bounds are
+  // known, so that the rows' misses overlap instead of coming one after another. (A sensing
+  // query has a handful of rows of a few entries; a huge one reads its entries in order anyway.
+  // More than the first line a row measured slower where the entries were in cache.)
+  constexpr std::size_t kPrefetchRows = 64;
+  std::size_t prefetched = 0;
   std::size_t room = 0;
   for (std::int64_t cy = y0; cy <= y1; ++cy) {
     const std::uint32_t first = cell_start_[cell_key(x0, cy)];
     const std::uint32_t last = cell_start_[cell_key(x1, cy) + 1];
     room += last - first;
-    const char* a = reinterpret_cast<const char*>(entries_.data() + first);
-    const char* end = reinterpret_cast<const char*>(entries_.data() + last);
-    if (a < end && lines++ < kPrefetchLines) __builtin_prefetch(a);
+    if (first < last && prefetched++ < kPrefetchRows) __builtin_prefetch(entries_.data() + first);
   }
   // Room for every entry met, so that each is written without a branch and kept or not by
   // the count alone.

@@ -42,11 +42,10 @@ class GridIndex {
   void query_disc(Vec2 p, double r, std::vector<std::uint32_t>& out) const;
 
   /// Walks the ray o + s u (u a unit vector), s in [0, length], through the grid (Amanatides &
-  /// Woo, "A Fast Voxel Traversal Algorithm", 1987): visit(i) for every overflow item, then for
-  /// the items of each cell the ray crosses, cell by cell along it (visit gets the item's
-  /// label). visit returns how far a hit
-  /// may still matter (the nearest hit so far, or length); the walk ends at the first cell that
-  /// begins beyond it. An item binned in several cells may be visited more than once. The cost
+  /// Woo, "A Fast Voxel Traversal Algorithm", 1987): visit(label) for every overflow item, then
+  /// for the items of each cell the ray crosses, cell by cell along it. visit returns how far a
+  /// hit may still matter (the nearest hit so far, or length); the walk ends at the first cell
+  /// that begins beyond it. An item binned in several cells may be visited more than once. The cost
   /// is the cells crossed up to the nearest hit and their items, not the items of the grid.
   template <class Visit>
   void walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const;
