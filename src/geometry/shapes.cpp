@@ -175,14 +175,6 @@ SurfacePoint closest_point_within(const Shape& shape, Vec2 p, double max_distanc
   return closest_point(shape, p);
 }
 
-double signed_distance(const Shape& shape, Vec2 p) {
-  // A disc needs no closest point: the planners' inner loops call this for every candidate. It
-  // is the very expression closest_on_circle uses, so the two never disagree by a rounding.
-  if (const auto* c = std::get_if<Circle>(&shape)) return norm(p - c->center) - c->radius;
-  // One code path with closest_point for the rest, for the same reason.
-  return closest_point(shape, p).distance;
-}
-
 namespace {
 
 /// The first t >= 0 with |o + t u - c| <= r for o outside the circle; infinity if none.

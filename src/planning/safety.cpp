@@ -204,13 +204,8 @@ double moving_clearance_on_way(const Observation& obs, std::span<const SensedObs
     // most |v| horizon: in its frame, the body stays within both of where it was measured. What
     // cannot come within the least so far (or the ceiling) cannot change the least below it.
     if (!may_come_within(*o, reach + norm(o->velocity) * horizon, std::min(least, ceiling) + obs.robot_radius)) continue;
-    const Circle* disc = std::get_if<Circle>(o->shape);
     for (int k = 0; k <= kSamples; ++k) {
-      // surface_distance(*o, q) of q = body[k] - v t; for a disc (every robot), its
-      // expression inline, to the bit.
-      const Vec2 q = body[k] - o->velocity * at[k];
-      const double d = disc != nullptr ? norm((q - o->offset) - disc->center) - disc->radius : surface_distance(*o, q);
-      least = std::min(least, d - obs.robot_radius);
+      least = std::min(least, surface_distance(*o, body[k] - o->velocity * at[k]) - obs.robot_radius);
       if (least <= floor) return least;
     }
   }

@@ -100,7 +100,14 @@ inline constexpr std::int32_t kGridDepthSearch = 64;
 /// than that counts as a hit). From a start already that close, a ray heading away from the
 /// nearest cell leaves it; one heading towards it hits at 0.
 double ray_grid(const Grid& grid, Vec2 o, Vec2 u, double inflation, double range);
-double signed_distance(const Shape& shape, Vec2 p);
+/// Signed distance from p to the shape: closest_point(shape, p).distance. A disc needs no
+/// closest point, and the planners' and the guard's inner loops call this for every candidate
+/// and sample, so its case is inline: the very expression closest_point_on_circle uses, so the
+/// two never disagree by a rounding.
+inline double signed_distance(const Shape& shape, Vec2 p) {
+  if (const auto* c = std::get_if<Circle>(&shape)) return norm(p - c->center) - c->radius;
+  return closest_point(shape, p).distance;
+}
 
 /// A circle of `radius` swept along the segment [a, b] (a == b: a circle): every shape but a
 /// grid, grown by any radius, is a union of these (a polygon's edges with radius 0 are its

@@ -92,7 +92,7 @@ void GridIndex::walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const {
   // Items are binned by their boxes, so an item the ray meets at s lies in the cell the ray
   // crosses at s: once a cell begins beyond the nearest hit, no later one can hold a nearer.
   walk_grid_cells(origin_, cell_size_, nx_, ny_, o, u, t0, t1, [&](std::int64_t cx, std::int64_t cy, double exit) {
-    const std::int64_t c = cy * nx_ + cx;
+    const std::int64_t c = cell_key(cx, cy);
     for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) length = std::min(length, visit(entries_[k].label));
     return exit <= length;
   });
