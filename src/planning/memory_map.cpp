@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -562,7 +563,8 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
   return value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c;
 }
 
-void GoalField::relax_from(std::uint32_t k, std::vector<Item>& out) {
+template <class Lowered>
+void GoalField::relax_from(std::uint32_t k, Lowered&& lowered) {
   const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
   const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
   if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
@@ -570,7 +572,7 @@ void GoalField::relax_from(std::uint32_t k, std::vector<Item>& out) {
       const double candidate = step_value(x, y, d);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
-        out.push_back({candidate, nk});
+        lowered(candidate, nk);
       }
     });
     return;
@@ -586,7 +588,7 @@ void GoalField::relax_from(std::uint32_t k, std::vector<Item>& out) {
     const double candidate = v + length * c;
     if (candidate < value_[nk]) {
       value_[nk] = candidate;
-      out.push_back({candidate, nk});
+      lowered(candidate, nk);
     }
   };
   enter(k + 1, east, straight);
@@ -623,7 +625,6 @@ void GoalField::propagate(std::vector<Item>& sources) {
   for (const Item& item : sources) most = std::max(most, item.first);
   // Values below 2^40 bucket widths: a step of at least two widths always moves at least one bucket on.
   const double most_value = most + static_cast<double>(value_.size()) * std::numbers::sqrt2 * map_->resolution() * t_cost_most;
-  thread_local std::vector<Item> fresh;  // the cells one cell's value lowered
   if (!(least_step > 0.0) || !(span <= kMaxBuckets) || !(most_value * inv_width < 0x1p40)) {
     std::make_heap(sources.begin(), sources.end(), std::greater<>{});
     while (!sources.empty()) {
@@ -631,12 +632,10 @@ void GoalField::propagate(std::vector<Item>& sources) {
       const auto [v, k] = sources.back();
       sources.pop_back();
       if (v > value_[k]) continue;
-      fresh.clear();
-      relax_from(k, fresh);
-      for (const Item& item : fresh) {
-        sources.push_back(item);
+      relax_from(k, [&](double lowered, std::uint32_t nk) {
+        sources.push_back({lowered, nk});
         std::push_heap(sources.begin(), sources.end(), std::greater<>{});
-      }
+      });
     }
     return;
   }
@@ -645,6 +644,7 @@ void GoalField::propagate(std::vector<Item>& sources) {
   // sorted and join the ring as it comes within reach of them.
   double least = kInfinity;
   for (const Item& item : sources) least = std::min(least, item.first);
+  // The ring's length is a power of two, so that a bucket's slot is a mask, not a division.
   constexpr std::int64_t kMostSlots = 1 << 14;
   std::int64_t slots = static_cast<std::int64_t>(span);
   if (const std::int64_t all = bucket_of(most) - bucket_of(least) + slots; all <= kMostSlots) {
@@ -652,6 +652,8 @@ void GoalField::propagate(std::vector<Item>& sources) {
   } else {
     std::sort(sources.begin(), sources.end());
   }
+  slots = static_cast<std::int64_t>(std::bit_ceil(static_cast<std::uint64_t>(slots)));
+  const std::int64_t mask = slots - 1;
   thread_local std::vector<std::vector<Item>> buckets;
   if (buckets.size() < static_cast<std::size_t>(slots)) buckets.resize(static_cast<std::size_t>(slots));
   std::size_t next = 0, live = 0;
@@ -659,7 +661,7 @@ void GoalField::propagate(std::vector<Item>& sources) {
   for (;;) {
     // The sources within reach of the buckets join them.
     for (; next < sources.size() && bucket_of(sources[next].first) < at + slots; ++next) {
-      buckets[static_cast<std::size_t>(bucket_of(sources[next].first) % slots)].push_back(sources[next]);
+      buckets[static_cast<std::size_t>(bucket_of(sources[next].first) & mask)].push_back(sources[next]);
       ++live;
     }
     if (live == 0) {
@@ -667,18 +669,16 @@ void GoalField::propagate(std::vector<Item>& sources) {
       at = bucket_of(sources[next].first);
       continue;
     }
-    std::vector<Item>& bucket = buckets[static_cast<std::size_t>(at % slots)];
+    std::vector<Item>& bucket = buckets[static_cast<std::size_t>(at & mask)];
     for (std::size_t i = 0; i < bucket.size(); ++i) {
       const auto [v, k] = bucket[i];
       if (v > value_[k]) continue;
-      fresh.clear();
-      relax_from(k, fresh);
-      for (const Item& item : fresh) {
-        const std::int64_t b = bucket_of(item.first);
+      relax_from(k, [&](double lowered, std::uint32_t nk) {
+        const std::int64_t b = bucket_of(lowered);
         assert(b > at && b < at + slots);
-        buckets[static_cast<std::size_t>(b % slots)].push_back(item);
-      }
-      live += fresh.size();
+        buckets[static_cast<std::size_t>(b & mask)].push_back({lowered, nk});
+        ++live;
+      });
     }
     live -= bucket.size();
     bucket.clear();

@@ -257,8 +257,10 @@ class GoalField {
   double best_from_neighbours(std::int32_t x, std::int32_t y) const;
   /// Fills the thread's cost scratch from flags_, for step_value().
   void load_costs() const;
-  /// Lowers the neighbours that (box index) k's value steps into more cheaply, and adds them to out.
-  void relax_from(std::uint32_t k, std::vector<Item>& out);
+  /// Lowers the neighbours that (box index) k's value steps into more cheaply, and calls
+  /// lowered(value, index) for each.
+  template <class Lowered>
+  void relax_from(std::uint32_t k, Lowered&& lowered);
   /// Dijkstra from sources, cells already holding their values; sources is used up.
   void propagate(std::vector<Item>& sources);
   /// Every value of the box anew, from the seeds, with the flags and costs loaded.
