@@ -855,14 +855,23 @@ bool GoalField::step_down(std::int32_t& x, std::int32_t& y, double& v) const {
   if (!(std::isfinite(v) && v > 0.0)) return false;
   std::int32_t bx = x, by = y;
   double best = v;
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const double n = cell_value(x + dx, y + dy);
-      if (n < best) {
-        best = n;
-        bx = x + dx;
-        by = y + dy;
-      }
+  auto consider = [&](double n, int dx, int dy) {
+    if (n < best) {
+      best = n;
+      bx = x + dx;
+      by = y + dy;
+    }
+  };
+  // Inside the box's rim, the nine values straight from the box, without cell_value()'s
+  // bounds tests; at the rim through it. The same values in the same order either way.
+  if (x > x0_ && y > y0_ && x < x0_ + w_ - 1 && y < y0_ + h_ - 1) {
+    const double* c = &value_[static_cast<std::size_t>((y - y0_) * w_ + (x - x0_))];
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) consider(c[dy * w_ + dx], dx, dy);
+    }
+  } else {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) consider(cell_value(x + dx, y + dy), dx, dy);
     }
   }
   if (bx == x && by == y) return false;
