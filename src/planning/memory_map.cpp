@@ -5,6 +5,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <queue>
 #include <tuple>
@@ -730,8 +731,13 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
   load_flags(map, vos, fresh);
   thread_local std::vector<std::uint32_t> changed;
   changed.clear();
-  for (std::size_t k = 0; k < fresh.size(); ++k) {
-    if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
+  // Eight cells at a time past the equal ones (most of them); the changed in increasing order.
+  for (std::size_t from = 0; from < fresh.size(); from += 8) {
+    const std::size_t to = std::min(from + 8, fresh.size());
+    if (to - from == 8 && std::memcmp(fresh.data() + from, flags_.data() + from, 8) == 0) continue;
+    for (std::size_t k = from; k < to; ++k) {
+      if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
+    }
   }
   if (changed.size() > max_changes) return false;
   if (changed.empty()) return true;
