@@ -421,6 +421,16 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   cut(rx, x0_, w_);
   cut(ry, y0_, h_);
   cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
+  // The sides that hold sources. A planned way leaves the box only through a side the goal lies
+  // beyond: a side cut off behind the robot would offer, at its octile bound, a way back and
+  // round that ignores every wall it knows, and a robot at a wall across a far goal's way went
+  // back and forth along it until timeout, its field turning to whichever way the box hid
+  // (FieldWindow.AWallAcrossAFarGoalsWayIsGoneRound). A planned way not seen is found by a
+  // wider window, as when the box holds no way at all. The optimistic Solid test keeps every
+  // cut side: what proves a goal cut off must not miss a way.
+  const bool any_side = rule == FieldRule::Solid;
+  source_ = {cut_[0] && (any_side || gx < x0_), cut_[1] && (any_side || gy < y0_),
+             cut_[2] && (any_side || gx >= x0_ + w_), cut_[3] && (any_side || gy >= y0_ + h_)};
   gx_ = gx;
   gy_ = gy;
   rule_ = rule;
@@ -466,7 +476,8 @@ bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x
 
 double GoalField::seed(std::int32_t x, std::int32_t y) const {
   if (goal_inside()) return x0_ + x == gx_ && y0_ + y == gy_ ? 0.0 : kInfinity;
-  const bool rim = (cut_[0] && x == 0) || (cut_[2] && x == w_ - 1) || (cut_[1] && y == 0) || (cut_[3] && y == h_ - 1);
+  const bool rim =
+      (source_[0] && x == 0) || (source_[2] && x == w_ - 1) || (source_[1] && y == 0) || (source_[3] && y == h_ - 1);
   if (!rim || !std::isfinite(cost(flags_[static_cast<std::size_t>(y * w_ + x)]))) return kInfinity;
   return octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution();
 }

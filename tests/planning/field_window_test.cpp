@@ -55,6 +55,62 @@ TEST(FieldWindow, ALineToAFarGoalLooksOnlyAtKnownGround) {
   EXPECT_TRUE(map.clear_line({-9e5, 9e5}, {9e5, 9e5}, kMapSolid));
 }
 
+TEST(FieldWindow, APlannedWayLeavesACutBoxOnlyTowardsTheGoal) {
+  // A goal 200 m north and 20 m east: the box round robot and goal is cut round the robot, at
+  // its top (the goal lies beyond) and at its east side (the goal does not). A solid wall across
+  // the whole box north of the robot: the planned field has no way, since a way out of the
+  // east side at its octile bound would ignore the wall it must still pass; the optimistic
+  // Solid field, which proves a goal cut off, keeps every cut side.
+  MemoryMap map({{-300.0, -300.0}, {300.0, 300.0}}, 0.25);
+  const Vec2 robot{0.0, 0.0}, goal{20.0, 200.0};
+  const auto [wx, wy] = map.cell_of({0.0, 10.0});
+  for (std::int32_t x = wx - 400; x <= wx + 400; ++x) map.add(x, wy, kMapSolid | kMapTight | kMapRoomy);
+  GoalField plan;
+  plan.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 30.0);
+  ASSERT_TRUE(plan.covers(robot));
+  EXPECT_FALSE(plan.covers(robot + Vec2{35.0, 0.0}));
+  EXPECT_TRUE(plan.near_cut(robot + Vec2{25.0, 0.0}));  // the east side is cut
+  EXPECT_TRUE(std::isinf(plan.at(robot)));
+  GoalField solid;
+  solid.compute(map, goal, robot, {}, FieldRule::Solid, 3.0, 4.0, 16.0, 30.0);
+  EXPECT_TRUE(std::isfinite(solid.at(robot)));
+  // Without the wall the planned way leads north.
+  const MemoryMap open({{-300.0, -300.0}, {300.0, 300.0}}, 0.25);
+  plan.compute(open, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 30.0);
+  const auto way = plan.descent(robot, 40);
+  ASSERT_EQ(way.size(), 40u);
+  EXPECT_GT(way.back().y, 9.0);
+}
+
+// A wall across the way to a goal far enough off that the field's box is cut round the robot,
+// in three arrangements: swbfo with its defaults goes round. Before the cut box's sides behind
+// the robot stopped holding sources, the robot went back and forth along each wall until timeout.
+TEST(FieldWindow, AWallAcrossAFarGoalsWayIsGoneRound) {
+  struct Case {
+    const char* name;
+    Vec2 start, goal;
+    std::vector<Vec2> wall;
+  };
+  const std::vector<Case> cases = {
+      {"hook east", {0.0, -150.0}, {5.0, 150.0}, {{-90.0, 20.0}, {40.0, 20.0}, {40.0, 5.0}}},
+      {"hook west", {0.0, -150.0}, {-5.0, 150.0}, {{90.0, 20.0}, {-40.0, 20.0}, {-40.0, 5.0}}},
+      {"wall east", {-100.0, 0.0}, {200.0, 10.0}, {{30.0, -100.0}, {30.0, 50.0}}},
+  };
+  for (const Case& c : cases) {
+    Scenario s;
+    s.name = "far-wall";
+    s.bounds = {{-300.0, -300.0}, {300.0, 300.0}};
+    s.goal = c.goal;
+    s.obstacles = {{Wall{c.wall, 1.0}, {}}};
+    s.robots = {{.name = "r1", .start = c.start}};
+    s.sim.max_time = 600.0;
+    validate(s);
+    Simulation sim(s);
+    const RobotTrace& r = sim.run().robots[0];
+    EXPECT_EQ(r.status, RobotStatus::Reached) << c.name;
+  }
+}
+
 // The scenarios: a goal 2.5e6 m away, and an empty 10 km arena.
 TEST(FieldWindow, SwbfoDrivesTowardsAFarGoal) {
   for (const double half : {1e6, 5e3}) {

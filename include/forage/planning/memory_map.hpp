@@ -190,8 +190,9 @@ class GoalField {
   /// window: when finite, the field covers only the box round robot and goal grown by it [m]
   /// (a way that would leave it is not seen); infinite, the box of every known cell as well.
   /// Either is cut to kMaxSide cells a side round the robot (a finite window's box that needs
-  /// cutting, to the window's width round the robot), and the sides cut off hold the octile
-  /// distance to the goal's cell.
+  /// cutting, to the window's width round the robot), and the sides cut off that the goal lies
+  /// beyond (under FieldRule::Solid, every side cut off) hold the octile distance to the
+  /// goal's cell.
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
                double window = kInfinity, double unknown_cost = 1.0);
@@ -273,7 +274,8 @@ class GoalField {
   const MemoryMap* map_ = nullptr;
   std::int32_t x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
   std::int32_t max_side_ = kMaxSide;  // most cells a side of this field's box
-  std::array<bool, 4> cut_{};  // sides cut off: low x, low y, high x, high y
+  std::array<bool, 4> cut_{};     // sides cut off: low x, low y, high x, high y
+  std::array<bool, 4> source_{};  // the cut sides that hold sources (compute())
   std::vector<double> value_;
   std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
   std::int32_t gx_ = 0, gy_ = 0;     // the goal's cell
