@@ -400,13 +400,14 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   w_ = std::min(map.width() - 1, hi_x + kBorder) - x0_ + 1;
   h_ = std::min(map.height() - 1, hi_y + kBorder) - y0_ + 1;
   // At most kMaxSide cells a side, round the robot: memory and work are bounded whatever the
-  // arena and however far the goal (issue 11.3). A side cut off is then a source whose cells
-  // hold their octile distance to the goal's cell: the exact grid distance over free ground of
-  // cost 1, so the least any way beyond could cost. When the box must be cut anyway (a goal
-  // far off in a large arena), it is cut to the window's width round the robot (issue 14.4):
-  // the field covers the robot's surroundings, grown while it holds no way, not 768² cells of
-  // mostly unknown ground. A box round the robot alone in every case forgot the known ground
-  // between robot and goal, and a robot at a long wall went back and forth until timeout.
+  // arena and however far the goal (issue 11.3). A side cut off may then be a source (which
+  // ones: below), whose cells hold their octile distance to the goal's cell: the exact grid
+  // distance over free ground of cost 1, so the least any way beyond could cost. When the box
+  // must be cut anyway (a goal far off in a large arena), it is cut to the window's width round
+  // the robot (issue 14.4): the field covers the robot's surroundings, grown while it holds no
+  // way, not 768² cells of mostly unknown ground. A box round the robot alone in every case
+  // forgot the known ground between robot and goal, and a robot at a long wall went back and
+  // forth until timeout.
   const std::int32_t full_x0 = x0_, full_y0 = y0_, full_w = w_, full_h = h_;
   max_side_ = kMaxSide;
   if (std::isfinite(window) && (w_ > kMaxSide || h_ > kMaxSide)) {
