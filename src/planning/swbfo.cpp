@@ -411,6 +411,21 @@ void SwbfoPlanner::close_way(const Observation& obs, std::vector<MapCell>& fresh
 
 PlanStep SwbfoPlanner::descend(const Observation& obs) {
   const Vec2 p = obs.pose.position;
+  // A field cut round the robot sees no wall beyond its box: when the robot has come no closer
+  // to its goal within progress_window, the window doubles, and a new field takes in more of
+  // what the robot knows.
+  const double d_goal = distance(p, obs.goal);
+  if (d_goal < best_goal_distance_ - params_.progress_distance) {
+    best_goal_distance_ = d_goal;
+    best_time_ = obs.t;
+  } else if (field_valid_ && field_.cut() && std::isfinite(window_margin_) &&
+             obs.t - best_time_ > params_.progress_window) {
+    const Aabb& b = context_.bounds;
+    const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
+    window_margin_ = window_margin_ * 2.0 > extent ? GoalField::kInfinity : window_margin_ * 2.0;
+    field_valid_ = false;
+    best_time_ = obs.t;
+  }
   // A new field when the map has changed (at most once in two body times: a second for the
   // reference robot), or when the robot has left it.
   bool trap = false;

@@ -83,8 +83,10 @@ TEST(FieldWindow, APlannedWayLeavesACutBoxOnlyTowardsTheGoal) {
 }
 
 // A wall across the way to a goal far enough off that the field's box is cut round the robot,
-// in three arrangements: swbfo with its defaults goes round. Before the cut box's sides behind
-// the robot stopped holding sources, the robot went back and forth along each wall until timeout.
+// in four arrangements: swbfo with its defaults goes round. Before the cut box's sides beside
+// the robot stopped holding sources, the robot went back and forth along the first three walls
+// until timeout; the fourth, square across a diagonal way with the robot at its middle, needed
+// the window to grow when the robot makes no progress as well.
 TEST(FieldWindow, AWallAcrossAFarGoalsWayIsGoneRound) {
   struct Case {
     const char* name;
@@ -95,6 +97,7 @@ TEST(FieldWindow, AWallAcrossAFarGoalsWayIsGoneRound) {
       {"hook east", {0.0, -150.0}, {5.0, 150.0}, {{-90.0, 20.0}, {40.0, 20.0}, {40.0, 5.0}}},
       {"hook west", {0.0, -150.0}, {-5.0, 150.0}, {{90.0, 20.0}, {-40.0, 20.0}, {-40.0, 5.0}}},
       {"wall east", {-100.0, 0.0}, {200.0, 10.0}, {{30.0, -100.0}, {30.0, 50.0}}},
+      {"diagonal", {-20.0, -20.0}, {180.0, 180.0}, {{-60.0, 100.0}, {100.0, -60.0}}},
   };
   for (const Case& c : cases) {
     Scenario s;

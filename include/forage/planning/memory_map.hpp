@@ -213,6 +213,8 @@ class GoalField {
   /// True when the box was cut and p is within a quarter of its side of a side cut off: time
   /// for a field round where the robot now is.
   bool near_cut(Vec2 p) const;
+  /// True when the box was cut on any side.
+  bool cut() const { return cut_[0] || cut_[1] || cut_[2] || cut_[3]; }
 
   /// The bytes the field holds.
   std::size_t memory_bytes() const;
