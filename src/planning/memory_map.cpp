@@ -423,12 +423,12 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   cut(ry, y0_, h_);
   cut_ = {x0_ > full_x0, y0_ > full_y0, x0_ + w_ < full_x0 + full_w, y0_ + h_ < full_y0 + full_h};
   // The sides that hold sources. A planned way leaves the box only through a side the goal lies
-  // beyond: a side cut off behind the robot would offer, at its octile bound, a way back and
-  // round that ignores every wall it knows, and a robot at a wall across a far goal's way went
-  // back and forth along it until timeout, its field turning to whichever way the box hid
-  // (FieldWindow.AWallAcrossAFarGoalsWayIsGoneRound). A planned way not seen is found by a
-  // wider window, as when the box holds no way at all. The optimistic Solid test keeps every
-  // cut side: what proves a goal cut off must not miss a way.
+  // beyond: a side cut off beside or behind the robot would offer, at its octile bound, a way
+  // out and round that ignores every wall it knows beyond the box, and a robot at a wall across
+  // a far goal's way went back and forth along it until timeout, its field turning to whichever
+  // way the box hid (FieldWindow.AWallAcrossAFarGoalsWayIsGoneRound). A planned way not seen is
+  // found by a wider window, as when the box holds no way at all. The optimistic Solid test
+  // keeps every cut side: what proves a goal cut off must not miss a way.
   const bool any_side = rule == FieldRule::Solid;
   source_ = {cut_[0] && (any_side || gx < x0_), cut_[1] && (any_side || gy < y0_),
              cut_[2] && (any_side || gx >= x0_ + w_), cut_[3] && (any_side || gy >= y0_ + h_)};

@@ -420,9 +420,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     best_time_ = obs.t;
   } else if (field_valid_ && field_.cut() && std::isfinite(window_margin_) &&
              obs.t - best_time_ > params_.progress_window) {
-    const Aabb& b = context_.bounds;
-    const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
-    window_margin_ = window_margin_ * 2.0 > extent ? GoalField::kInfinity : window_margin_ * 2.0;
+    grow_window();
     field_valid_ = false;
     best_time_ = obs.t;
   }
@@ -484,13 +482,18 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
   return out;
 }
 
+void SwbfoPlanner::grow_window() {
+  // Doubled, and infinite (every known cell) once it would pass the arena's extent.
+  const Aabb& b = context_.bounds;
+  const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
+  window_margin_ = window_margin_ * 2.0 > extent ? GoalField::kInfinity : window_margin_ * 2.0;
+}
+
 void SwbfoPlanner::refresh_field(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   // Over a window round the robot and its goal first, grown while it holds no way: a field over
   // the whole arena would cost the arena's cells every second.
   if (window_margin_ == 0.0) window_margin_ = 2.0 * obs.sensor_range;
-  const Aabb& b = context_.bounds;
-  const double extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   // The last field repaired where the map changed, rather than computed anew, while it is a
   // planned one for this goal and the robot stays well inside it (issue 14.4).
   const bool repaired = field_valid_ && field_.rule() == FieldRule::Plan && field_.goal_cell() == map_.cell_of(obs.goal) &&
@@ -500,7 +503,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
                    params_.unknown_cost);
     if (std::isfinite(field_near(p)) || !std::isfinite(window_margin_)) break;
-    window_margin_ = window_margin_ * 2.0 > extent ? GoalField::kInfinity : window_margin_ * 2.0;
+    grow_window();
   }
   // No way with room for the body and its margin: the optimistic way through narrow places
   // (and unseen gaps next to them) still leads where there is something to learn; then the ways

@@ -102,6 +102,8 @@ class SwbfoPlanner final : public LocalPlanner {
   std::pair<Vec2, double> waypoint(const Observation& obs) const;
   double stopping_speed(const Observation& obs) const;
   void refresh_field(const Observation& obs);
+  /// Doubles the field's window (window_margin_), to every known cell past the arena's extent.
+  void grow_window();
   void note_change(std::int32_t ix, std::int32_t iy, bool own);
   /// Lidar: the scan into the map's occupancy evidence (MemoryMap::integrate_scan).
   void remember_scan(const Observation& obs, std::vector<MapCell>& fresh);
