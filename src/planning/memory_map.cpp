@@ -28,6 +28,10 @@ double octile_distance(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::i
   return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
 }
 
+// The eight steps of the fields: four straight, then four diagonal.
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
 std::int64_t tile_key(std::int32_t tx, std::int32_t ty) { return (static_cast<std::int64_t>(tx) << 32) | static_cast<std::uint32_t>(ty); }
 
 }  // namespace
@@ -115,6 +119,44 @@ void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std
       }
     }
   }
+}
+
+void MemoryMap::block_flags(std::int32_t bx0, std::int32_t by0, std::int32_t bw, std::int32_t bh, int block_log2,
+                            std::vector<std::uint8_t>& out) const {
+  out.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0);
+  const int up = block_log2 - 3;  // 8 x 8 blocks to a block: 2^up a side
+  // (sx, sy): an 8 x 8 block of the arena's grid.
+  auto put = [&](std::int32_t sx, std::int32_t sy, std::uint8_t f) {
+    const std::int32_t bx = (sx >> up) - bx0, by = (sy >> up) - by0;
+    if (f == 0 || bx < 0 || by < 0 || bx >= bw || by >= bh) return;
+    out[static_cast<std::size_t>(by * bw + bx)] |= f;
+  };
+  static_assert(kTile == 32 && MapLayer::kTile == kTile);
+  for (const auto& [key, tile] : tiles_) {
+    const auto tx = static_cast<std::int32_t>(key >> 32);
+    const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffff));
+    for (std::int32_t sy = 0; sy < 4; ++sy) {
+      for (std::int32_t sx = 0; sx < 4; ++sx) {
+        // Eight rows of eight flags, a word each.
+        std::uint64_t any = 0;
+        for (std::int32_t r = 0; r < 8; ++r) {
+          std::uint64_t row;
+          std::memcpy(&row, tile.data() + (sy * 8 + r) * kTile + sx * 8, sizeof row);
+          any |= row;
+        }
+        any |= any >> 32;
+        any |= any >> 16;
+        any |= any >> 8;
+        put(tx * 4 + sx, ty * 4 + sy, static_cast<std::uint8_t>(any & 0xff));
+      }
+    }
+  }
+  if (overlay_ == nullptr) return;
+  overlay_->for_each_tile([&](std::int32_t tx, std::int32_t ty, const MapLayer::Tile& tile) {
+    for (std::int32_t b = 0; b < 16; ++b) {
+      put(tx * 4 + b % 4, ty * 4 + b / 4, static_cast<std::uint8_t>(tile.blocks[static_cast<std::size_t>(b)] & overlay_mask_));
+    }
+  });
 }
 
 bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
@@ -364,7 +406,8 @@ void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>*
 }
 
 void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos,
-                        FieldRule rule, double vo_cost, double roomy_cost, double tight_cost, double window, double unknown_cost) {
+                        FieldRule rule, double vo_cost, double roomy_cost, double tight_cost, double window, double unknown_cost,
+                        bool walls_beyond) {
   map_ = &map;
   constexpr std::int32_t kBorder = 4;
   const auto [gx, gy] = map.cell_of(goal);
@@ -439,6 +482,11 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   roomy_cost_ = roomy_cost;
   tight_cost_ = tight_cost;
   unknown_cost_ = unknown_cost;
+  if (walls_beyond) {
+    coarse_sources(map);
+  } else {
+    for (std::vector<double>& e : rim_extra_) e.clear();
+  }
   load_flags(map, vos, flags_);
   load_costs();
   solve();
@@ -477,10 +525,130 @@ bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x
 
 double GoalField::seed(std::int32_t x, std::int32_t y) const {
   if (goal_inside()) return x0_ + x == gx_ && y0_ + y == gy_ ? 0.0 : kInfinity;
-  const bool rim =
-      (source_[0] && x == 0) || (source_[2] && x == w_ - 1) || (source_[1] && y == 0) || (source_[3] && y == h_ - 1);
-  if (!rim || !std::isfinite(cost(flags_[static_cast<std::size_t>(y * w_ + x)]))) return kInfinity;
-  return octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution();
+  // The least extra of the source sides (x, y) lies on (a corner lies on two, with one value).
+  double extra = kInfinity;
+  auto side = [&](int s, std::int32_t along) {
+    const std::vector<double>& e = rim_extra_[static_cast<std::size_t>(s)];
+    extra = std::min(extra, e.empty() ? 0.0 : e[static_cast<std::size_t>(along)]);
+  };
+  if (source_[0] && x == 0) side(0, y);
+  if (source_[1] && y == 0) side(1, x);
+  if (source_[2] && x == w_ - 1) side(2, y);
+  if (source_[3] && y == h_ - 1) side(3, x);
+  if (!std::isfinite(extra) || !std::isfinite(cost(flags_[static_cast<std::size_t>(y * w_ + x)]))) return kInfinity;
+  return octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution() + extra;
+}
+
+void GoalField::coarse_sources(const MemoryMap& map) {
+  for (std::vector<double>& e : rim_extra_) e.clear();
+  if (rule_ == FieldRule::Solid || !(source_[0] || source_[1] || source_[2] || source_[3]) || map.empty()) return;
+  // The octile bound of a cut side's cell is the way to the goal over free ground: beyond the
+  // box it ignores every wall the robot (or the swarm) knows there, and a robot at a long wall
+  // across a far goal's way drove a detour hundreds of metres long, or went back and forth,
+  // since its field turned to whichever way the box hid. A coarse field (Dijkstra over blocks
+  // of cells, over the known ground and the box, a block barred when any of its cells is)
+  // measures how much longer than its octile bound each block's way to the goal is, and the
+  // cut sides' cells hold that much more. A coarse field with no blocked block beyond the box
+  // adds nothing, and a box with nothing known beyond it keeps the octile bound, to the bit.
+  std::int32_t lo_x = std::min(x0_, map.min_x()), lo_y = std::min(y0_, map.min_y());
+  std::int32_t hi_x = std::max(x0_ + w_ - 1, map.max_x()), hi_y = std::max(y0_ + h_ - 1, map.max_y());
+  lo_x = std::max(lo_x, 0);
+  lo_y = std::max(lo_y, 0);
+  hi_x = std::min(hi_x, map.width() - 1);
+  hi_y = std::min(hi_y, map.height() - 1);
+  int k = 3;
+  while (((std::max(hi_x - lo_x, hi_y - lo_y) + 1) >> k) + 3 > kCoarseSide) ++k;
+  // A block more round it, where the way round a wall's end runs.
+  const std::int32_t bx0 = std::max(0, (lo_x >> k) - 1), by0 = std::max(0, (lo_y >> k) - 1);
+  const std::int32_t bw = std::min((map.width() - 1) >> k, (hi_x >> k) + 1) - bx0 + 1;
+  const std::int32_t bh = std::min((map.height() - 1) >> k, (hi_y >> k) + 1) - by0 + 1;
+  thread_local std::vector<std::uint8_t> blocks;
+  map.block_flags(bx0, by0, bw, bh, k, blocks);
+  const std::uint8_t forbidden = rule_ == FieldRule::Explore ? (kMapSolid | kMapClosed) : (kMapSolid | kMapTight | kMapClosed);
+  auto barred = [&](std::int32_t x, std::int32_t y) { return (blocks[static_cast<std::size_t>(y * bw + x)] & forbidden) != 0; };
+  auto inside_box = [&](std::int32_t x, std::int32_t y) {
+    return ((bx0 + x) << k) >= x0_ && ((bx0 + x + 1) << k) <= x0_ + w_ && ((by0 + y) << k) >= y0_ &&
+           ((by0 + y + 1) << k) <= y0_ + h_;
+  };
+  bool beyond = false;
+  for (std::int32_t y = 0; y < bh && !beyond; ++y) {
+    for (std::int32_t x = 0; x < bw && !beyond; ++x) beyond = barred(x, y) && !inside_box(x, y);
+  }
+  if (!beyond) return;
+  // Dijkstra over the blocks, in blocks, from the goal's block (a source whatever it holds), or,
+  // when it lies beyond the coarse box, from the box's sides the goal lies beyond, at their
+  // octile bound: as for the fine box, a side beside or behind would offer a way out and round
+  // that ignores the walls the coarse box holds.
+  const std::int32_t gbx = (gx_ >> k) - bx0, gby = (gy_ >> k) - by0;
+  thread_local std::vector<double> value;
+  value.assign(blocks.size(), kInfinity);
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto reach = [&](std::int32_t x, std::int32_t y, double v) {
+    const auto b = static_cast<std::uint32_t>(y * bw + x);
+    if (v < value[b]) {
+      value[b] = v;
+      open.push({v, b});
+    }
+  };
+  if (gbx >= 0 && gby >= 0 && gbx < bw && gby < bh) {
+    reach(gbx, gby, 0.0);
+  } else {
+    for (std::int32_t y = 0; y < bh; ++y) {
+      for (std::int32_t x = 0; x < bw; ++x) {
+        const bool side = (gbx < 0 && x == 0) || (gby < 0 && y == 0) || (gbx >= bw && x == bw - 1) || (gby >= bh && y == bh - 1);
+        if (side && !barred(x, y)) reach(x, y, octile_distance(x, y, gbx, gby));
+      }
+    }
+  }
+  while (!open.empty()) {
+    const auto [v, b] = open.top();
+    open.pop();
+    if (v > value[b]) continue;
+    const auto x = static_cast<std::int32_t>(b % static_cast<std::uint32_t>(bw));
+    const auto y = static_cast<std::int32_t>(b / static_cast<std::uint32_t>(bw));
+    for (int d = 0; d < 8; ++d) {
+      const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
+      if (nx < 0 || ny < 0 || nx >= bw || ny >= bh || barred(nx, ny)) continue;
+      if (d >= 4 && (barred(nx, y) || barred(x, ny))) continue;  // no corner cut
+      reach(nx, ny, v + (d >= 4 ? std::numbers::sqrt2 : 1.0));
+    }
+  }
+  // A cell's extra: its block's way (through the best block round it, when its own is barred)
+  // less the block's octile bound, in metres; nothing where that is only rounding.
+  const double block_metres = static_cast<double>(1 << k) * map.resolution();
+  bool any = false;
+  auto extra_at = [&](std::int32_t fx, std::int32_t fy) {
+    const std::int32_t x = (fx >> k) - bx0, y = (fy >> k) - by0;
+    double best = kInfinity;
+    for (std::int32_t dy = -1; dy <= 1; ++dy) {
+      for (std::int32_t dx = -1; dx <= 1; ++dx) {
+        const std::int32_t nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= bw || ny >= bh) continue;
+        const double v = value[static_cast<std::size_t>(ny * bw + nx)];
+        if (std::isfinite(v)) best = std::min(best, v + octile_distance(nx, ny, x, y));
+      }
+    }
+    if (!std::isfinite(best)) return kInfinity;
+    any = true;
+    const double bound = octile_distance(x, y, gbx, gby);
+    return best - bound <= 1e-9 * (1.0 + bound) ? 0.0 : (best - bound) * block_metres;
+  };
+  for (int s = 0; s < 4; ++s) {
+    if (!source_[static_cast<std::size_t>(s)]) continue;
+    std::vector<double>& e = rim_extra_[static_cast<std::size_t>(s)];
+    const bool along_x = s == 1 || s == 3;
+    e.resize(static_cast<std::size_t>(along_x ? w_ : h_));
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(e.size()); ++i) {
+      const std::int32_t fx = along_x ? x0_ + i : (s == 0 ? x0_ : x0_ + w_ - 1);
+      const std::int32_t fy = along_x ? (s == 1 ? y0_ : y0_ + h_ - 1) : y0_ + i;
+      e[static_cast<std::size_t>(i)] = extra_at(fx, fy);
+    }
+  }
+  // A coarse field with no way from any of them knows too little (it bars a block for one
+  // blocked cell): the octile bound, then.
+  if (!any) {
+    for (std::vector<double>& e : rim_extra_) e.clear();
+  }
 }
 
 void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos,
@@ -517,8 +685,6 @@ double GoalField::cost(std::uint8_t f) const {
 
 namespace {
 
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 /// f(d, nx, ny, nk) for each neighbour (nx, ny) = (x, y) + sign * delta_d inside the w x h box,
 /// nk its index: sign +1 the cells (x, y) steps into along d, -1 those that step into (x, y).
@@ -828,7 +994,11 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
   return true;
 }
 
-std::size_t GoalField::memory_bytes() const { return value_.capacity() * sizeof(double) + flags_.capacity(); }
+std::size_t GoalField::memory_bytes() const {
+  std::size_t rim = 0;
+  for (const std::vector<double>& e : rim_extra_) rim += e.capacity() * sizeof(double);
+  return value_.capacity() * sizeof(double) + flags_.capacity() + rim;
+}
 
 bool GoalField::near_cut(Vec2 p) const {
   if (map_ == nullptr) return false;

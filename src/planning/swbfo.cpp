@@ -499,9 +499,12 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   const bool repaired = field_valid_ && field_.rule() == FieldRule::Plan && field_.goal_cell() == map_.cell_of(obs.goal) &&
                         field_.covers(p) && !field_.near_cut(p) && field_.update(map_, known_vos_, field_.cells() / 8) &&
                         std::isfinite(field_near(p));
+  // Once the window has grown (the box held no way, or brought no progress), a cut box's sides
+  // take in the walls known beyond it as well.
+  auto grown = [&] { return window_margin_ > 2.0 * obs.sensor_range; };
   for (; !repaired;) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
-                   params_.unknown_cost);
+                   params_.unknown_cost, grown());
     if (std::isfinite(field_near(p)) || !std::isfinite(window_margin_)) break;
     grow_window();
   }
@@ -511,7 +514,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   // The last has none only when the solid cells cut the robot off from its goal.
   auto explore = [&] {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Explore, 3.0, 4.0, 16.0, GoalField::kInfinity,
-                   params_.unknown_cost);
+                   params_.unknown_cost, grown());
   };
   if (!repaired && !std::isfinite(field_near(p))) explore();
   if (!repaired && !std::isfinite(field_near(p))) {

@@ -84,6 +84,12 @@ class MemoryMap {
   /// hold solid).
   void copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h, std::vector<std::uint8_t>& out) const;
 
+  /// A coarse view of the map: the OR of the flags of each block of 2^block_log2 x 2^block_log2
+  /// cells (block_log2 >= 3), for the bw x bh blocks from block (bx0, by0), row by row. Cells
+  /// beyond the arena add nothing. It reads the flagged tiles, not every cell of the blocks.
+  void block_flags(std::int32_t bx0, std::int32_t by0, std::int32_t bw, std::int32_t bh, int block_log2,
+                   std::vector<std::uint8_t>& out) const;
+
   /// True when no cell with any of the forbidden flags lies on the segment [a, b] (sampled at
   /// half a cell).
   bool clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const;
@@ -192,15 +198,17 @@ class GoalField {
   /// Either is cut to kMaxSide cells a side round the robot (a finite window's box that needs
   /// cutting, to the window's width round the robot), and the sides cut off that the goal lies
   /// beyond (under FieldRule::Solid, every side cut off) hold the octile distance to the
-  /// goal's cell.
+  /// goal's cell. With walls_beyond (but under FieldRule::Solid), they hold what the walls
+  /// known beyond the box add to it as well, from a coarse field of the map (coarse_sources()).
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
-               double window = kInfinity, double unknown_cost = 1.0);
+               double window = kInfinity, double unknown_cost = 1.0, bool walls_beyond = false);
 
   /// Brings the field up to date with map and vos (changed since compute() or the last update)
-  /// over the same box, goal, rule and costs, repairing only the cells whose value changes
-  /// (or, once more than 1/kLossForNewField of them lost their values, solving the box anew):
-  /// the same values as compute() would give now (issue 14.4). False, and the field unchanged,
+  /// over the same box, goal, rule, costs and cut sides' sources, repairing only the cells whose
+  /// value changes (or, once more than 1/kLossForNewField of them lost their values, solving the
+  /// box anew): the same values as compute() would give now, but for what walls_beyond read
+  /// beyond the box, which keeps compute()'s (issue 14.4). False, and the field unchanged,
   /// when more than max_changes cells changed (compute() anew is then cheaper) or there is no
   /// field of this map to update.
   bool update(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::size_t max_changes);
@@ -249,8 +257,15 @@ class GoalField {
   double cost(std::uint8_t f) const;
   bool goal_inside() const;
   /// The value a source holds at box cell (x, y): the goal's cell 0, a cut side's cell its
-  /// octile distance; infinite for any other cell.
+  /// octile distance plus its rim_extra_; infinite for any other cell.
   double seed(std::int32_t x, std::int32_t y) const;
+  /// Fills rim_extra_ for the cut sides that hold sources, from a coarse field of the map: the
+  /// hierarchical step of issue 14.4, so that a cut box knows the walls beyond it.
+  void coarse_sources(const MemoryMap& map);
+  /// The coarse field has at most this many blocks a side: its blocks are 8 cells a side, or
+  /// the least power of two more that keeps within it (about 65 k blocks, a fortieth of a
+  /// kMaxSide box).
+  static constexpr std::int32_t kCoarseSide = 256;
   /// The value (x, y)'s neighbour d gets through (x, y); infinite when the step is forbidden.
   double step_value(std::int32_t x, std::int32_t y, int d) const;
   /// f(uk, v) for each neighbour uk of box cell k holding a value, v the value k gets through
@@ -278,6 +293,10 @@ class GoalField {
   std::int32_t max_side_ = kMaxSide;  // most cells a side of this field's box
   std::array<bool, 4> cut_{};     // sides cut off: low x, low y, high x, high y
   std::array<bool, 4> source_{};  // the cut sides that hold sources (compute())
+  // By side that holds sources (low x, low y, high x, high y) and cell along it, what the walls
+  // known beyond the box add to the octile distance of the way from the cell to the goal
+  // (coarse_sources()); infinite where the coarse field has no way; empty: nothing.
+  std::array<std::vector<double>, 4> rim_extra_;
   std::vector<double> value_;
   std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
   std::int32_t gx_ = 0, gy_ = 0;     // the goal's cell

@@ -9,6 +9,7 @@
 // so that a robot finds in a few lookups whether the ground its field relies on has changed.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -27,6 +28,9 @@ class MapLayer {
     std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(kTile * kTile, 0);
     std::uint64_t blocking_stamp = 0;  ///< stamp() when a flag other than seen was last added
     std::uint64_t seen_stamp = 0;      ///< stamp() when a cell was last newly seen
+    /// The OR of the flags of each 8 x 8 block of cells, row by row: what a coarse view of the
+    /// map reads instead of the cells (planning/memory_map.hpp, MemoryMap::block_flags).
+    std::array<std::uint8_t, 16> blocks{};
   };
 
   /// ORs the cell's flags in; true when that added a flag.
@@ -37,6 +41,7 @@ class MapLayer {
     const auto added = static_cast<std::uint8_t>(c.flags & ~cell);
     if (added == 0) return false;
     cell |= added;
+    tile.blocks[static_cast<std::size_t>((c.iy % kTile) / 8 * 4 + (c.ix % kTile) / 8)] |= added;
     ++stamp_;
     min_x_ = std::min(min_x_, c.ix);
     min_y_ = std::min(min_y_, c.iy);
@@ -55,6 +60,11 @@ class MapLayer {
   const Tile* tile(std::int32_t tx, std::int32_t ty) const {
     const auto it = tiles_.find(key(tx, ty));
     return it == tiles_.end() ? nullptr : &it->second;
+  }
+  /// f(tx, ty, tile) for every tile, in no particular order.
+  template <class F>
+  void for_each_tile(F&& f) const {
+    for (const auto& [k, t] : tiles_) f(static_cast<std::int32_t>(k >> 32), static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff)), t);
   }
   /// The box of cells that have any flag (min > max when none).
   std::int32_t min_x() const { return min_x_; }
