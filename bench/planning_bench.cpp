@@ -62,5 +62,30 @@ void BM_MemoryField(benchmark::State& state) {
 }
 BENCHMARK(BM_MemoryField)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 
+// A field cut round the robot as swbfo makes it at swarm scale: a 1 km arena at swbfo's
+// resolution (0.25 m), a goal 1.4 km off, the window 30 m (twice the default sensor range), so
+// the box is 249 cells a side. The whole arena is known: a wall every 6 m, as BM_MemoryField's.
+// Arg 1 takes in the walls beyond the box (walls_beyond, the coarse field over every known
+// block): its cost when a robot's window has grown, against Arg 0, the octile bound alone.
+void BM_CutField(benchmark::State& state) {
+  const double side = 1000.0;
+  MemoryMap map({{0.0, 0.0}, {side, side}}, 0.25);
+  for (double y = 6.0; y < side; y += 6.0) {
+    for (double x = 0.0; x < side - 8.0; x += 0.25) {
+      const auto [ix, iy] = map.cell_of({x, y});
+      map.add(ix, iy, kMapSolid | kMapTight | kMapRoomy);
+    }
+  }
+  GoalField field;
+  const Vec2 robot{10.0, 10.0}, goal{990.0, 990.0};
+  for (auto _ : state) {
+    field.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 30.0, 2.0, state.range(0) != 0);
+    benchmark::DoNotOptimize(field.at(robot));
+  }
+  state.counters["cells"] = static_cast<double>(field.cells());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CutField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace forage
