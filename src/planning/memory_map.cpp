@@ -154,7 +154,8 @@ void MemoryMap::block_flags(std::int32_t bx0, std::int32_t by0, std::int32_t bw,
   if (overlay_ == nullptr) return;
   overlay_->for_each_tile([&](std::int32_t tx, std::int32_t ty, const MapLayer::Tile& tile) {
     for (std::int32_t b = 0; b < 16; ++b) {
-      put(tx * 4 + b % 4, ty * 4 + b / 4, static_cast<std::uint8_t>(tile.blocks[static_cast<std::size_t>(b)] & overlay_mask_));
+      const std::uint8_t f = tile.blocks[static_cast<std::size_t>(b)];
+      put(tx * 4 + b % 4, ty * 4 + b / 4, static_cast<std::uint8_t>(f & overlay_mask_));
     }
   });
 }
@@ -595,7 +596,8 @@ void GoalField::coarse_sources(const MemoryMap& map) {
   } else {
     for (std::int32_t y = 0; y < bh; ++y) {
       for (std::int32_t x = 0; x < bw; ++x) {
-        const bool side = (gbx < 0 && x == 0) || (gby < 0 && y == 0) || (gbx >= bw && x == bw - 1) || (gby >= bh && y == bh - 1);
+        const bool side =
+            (gbx < 0 && x == 0) || (gby < 0 && y == 0) || (gbx >= bw && x == bw - 1) || (gby >= bh && y == bh - 1);
         if (side && !barred(x, y)) reach(x, y, octile_distance(x, y, gbx, gby));
       }
     }

@@ -64,7 +64,9 @@ class MapLayer {
   /// f(tx, ty, tile) for every tile, in no particular order.
   template <class F>
   void for_each_tile(F&& f) const {
-    for (const auto& [k, t] : tiles_) f(static_cast<std::int32_t>(k >> 32), static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff)), t);
+    for (const auto& [k, t] : tiles_) {
+      f(static_cast<std::int32_t>(k >> 32), static_cast<std::int32_t>(static_cast<std::uint32_t>(k & 0xffffffff)), t);
+    }
   }
   /// The box of cells that have any flag (min > max when none).
   std::int32_t min_x() const { return min_x_; }
