@@ -64,6 +64,17 @@ void SwbfoPlanner::reset_progress(const Observation& obs) {
   best_time_ = obs.t;
 }
 
+bool SwbfoPlanner::stalled(const Observation& obs) {
+  const double d_goal = distance(obs.pose.position, obs.goal);
+  if (d_goal < best_goal_distance_ - params_.progress_distance) {
+    best_goal_distance_ = d_goal;
+    best_time_ = obs.t;
+  }
+  return obs.t - best_time_ > params_.progress_window;
+}
+
+double SwbfoPlanner::first_window(const Observation& obs) { return 2.0 * obs.sensor_range; }
+
 PlanStep SwbfoPlanner::step(const Observation& obs) {
   if (path_.empty()) {
     path_.push_back(obs.pose.position);
@@ -211,14 +222,10 @@ PlanStep SwbfoPlanner::forage(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   if (distance(p, path_.back()) >= params_.record_spacing) path_.push_back(p);
 
-  const double d_goal = distance(p, obs.goal);
-  if (d_goal < best_goal_distance_ - params_.progress_distance) {
-    best_goal_distance_ = d_goal;
-    best_time_ = obs.t;
-  }
+  const bool no_progress = stalled(obs);
   bool trapped = false;
   PlanStep out = forager_.step(obs, trapped);
-  if (trapped || obs.t - best_time_ > params_.progress_window) return start_retreat(obs);
+  if (trapped || no_progress) return start_retreat(obs);
   return out;
 }
 
@@ -414,12 +421,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
   // A field cut round the robot sees no wall beyond its box: when the robot has come no closer
   // to its goal within progress_window, the window doubles, and a new field takes in more of
   // what the robot knows.
-  const double d_goal = distance(p, obs.goal);
-  if (d_goal < best_goal_distance_ - params_.progress_distance) {
-    best_goal_distance_ = d_goal;
-    best_time_ = obs.t;
-  } else if (field_valid_ && field_.cut() && std::isfinite(window_margin_) &&
-             obs.t - best_time_ > params_.progress_window) {
+  if (stalled(obs) && field_valid_ && field_.cut() && std::isfinite(window_margin_)) {
     grow_window();
     field_valid_ = false;
     best_time_ = obs.t;
@@ -493,7 +495,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   const Vec2 p = obs.pose.position;
   // Over a window round the robot and its goal first, grown while it holds no way: a field over
   // the whole arena would cost the arena's cells every second.
-  if (window_margin_ == 0.0) window_margin_ = 2.0 * obs.sensor_range;
+  if (window_margin_ == 0.0) window_margin_ = first_window(obs);
   // The last field repaired where the map changed, rather than computed anew, while it is a
   // planned one for this goal and the robot stays well inside it (issue 14.4).
   const bool repaired = field_valid_ && field_.rule() == FieldRule::Plan && field_.goal_cell() == map_.cell_of(obs.goal) &&
@@ -501,7 +503,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
                         std::isfinite(field_near(p));
   // Once the window has grown (the box held no way, or brought no progress), a cut box's sides
   // take in the walls known beyond it as well.
-  auto grown = [&] { return window_margin_ > 2.0 * obs.sensor_range; };
+  auto grown = [&] { return window_margin_ > first_window(obs); };
   for (; !repaired;) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
                    params_.unknown_cost, grown());

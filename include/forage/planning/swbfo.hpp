@@ -102,6 +102,11 @@ class SwbfoPlanner final : public LocalPlanner {
   std::pair<Vec2, double> waypoint(const Observation& obs) const;
   double stopping_speed(const Observation& obs) const;
   void refresh_field(const Observation& obs);
+  /// Takes in the robot's distance to its goal: true when it has come no closer, by
+  /// progress_distance, within progress_window.
+  bool stalled(const Observation& obs);
+  /// The field's window before it grows: twice the sensor range round robot and goal [m].
+  static double first_window(const Observation& obs);
   /// Doubles the field's window (window_margin_), to every known cell past the arena's extent.
   void grow_window();
   void note_change(std::int32_t ix, std::int32_t iy, bool own);
