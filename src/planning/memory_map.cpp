@@ -33,6 +33,17 @@ constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 std::int64_t tile_key(std::int32_t tx, std::int32_t ty) { return (static_cast<std::int64_t>(tx) << 32) | static_cast<std::uint32_t>(ty); }
+/// The tile (tx, ty) of a tile_key().
+std::pair<std::int32_t, std::int32_t> tile_of(std::int64_t key) {
+  return {static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffff))};
+}
+
+/// The flags a field under rule may not cross.
+std::uint8_t forbidden_flags(FieldRule rule) {
+  return rule == FieldRule::Solid    ? kMapSolid
+         : rule == FieldRule::Explore ? (kMapSolid | kMapClosed)
+                                      : (kMapSolid | kMapTight | kMapClosed);
+}
 
 }  // namespace
 
@@ -46,8 +57,7 @@ std::uint8_t MemoryMap::flags(std::int32_t ix, std::int32_t iy) const {
 
 void MemoryMap::forget_beyond(std::int32_t ix, std::int32_t iy, std::int32_t reach) {
   std::erase_if(tiles_, [&](const auto& entry) {
-    const auto tx = static_cast<std::int32_t>(entry.first >> 32);
-    const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(entry.first & 0xffffffff));
+    const auto [tx, ty] = tile_of(entry.first);
     const std::int32_t dx = std::max({0, tx * kTile - ix, ix - (tx * kTile + kTile - 1)});
     const std::int32_t dy = std::max({0, ty * kTile - iy, iy - (ty * kTile + kTile - 1)});
     return dx > reach || dy > reach;
@@ -86,8 +96,7 @@ void MemoryMap::clear_closed() {
 std::vector<MapCell> MemoryMap::cells() const {
   std::vector<MapCell> out;
   for (const auto& [key, tile] : tiles_) {
-    const auto tx = static_cast<std::int32_t>(key >> 32);
-    const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffff));
+    const auto [tx, ty] = tile_of(key);
     for (std::int32_t k = 0; k < kTile * kTile; ++k) {
       const std::uint8_t f = tile[static_cast<std::size_t>(k)];
       if (f != 0) out.push_back({.ix = tx * kTile + k % kTile, .iy = ty * kTile + k / kTile, .flags = f});
@@ -133,8 +142,7 @@ void MemoryMap::block_flags(std::int32_t bx0, std::int32_t by0, std::int32_t bw,
   };
   static_assert(kTile == 32 && MapLayer::kTile == kTile);
   for (const auto& [key, tile] : tiles_) {
-    const auto tx = static_cast<std::int32_t>(key >> 32);
-    const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffff));
+    const auto [tx, ty] = tile_of(key);
     for (std::int32_t sy = 0; sy < 4; ++sy) {
       for (std::int32_t sx = 0; sx < 4; ++sx) {
         // Eight rows of eight flags, a word each.
@@ -483,11 +491,8 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   roomy_cost_ = roomy_cost;
   tight_cost_ = tight_cost;
   unknown_cost_ = unknown_cost;
-  if (walls_beyond) {
-    coarse_sources(map);
-  } else {
-    for (std::vector<double>& e : rim_extra_) e.clear();
-  }
+  for (std::vector<double>& e : rim_extra_) e.clear();
+  if (walls_beyond) coarse_sources(map);
   load_flags(map, vos, flags_);
   load_costs();
   solve();
@@ -541,7 +546,6 @@ double GoalField::seed(std::int32_t x, std::int32_t y) const {
 }
 
 void GoalField::coarse_sources(const MemoryMap& map) {
-  for (std::vector<double>& e : rim_extra_) e.clear();
   if (rule_ == FieldRule::Solid || !(source_[0] || source_[1] || source_[2] || source_[3]) || map.empty()) return;
   // The octile bound of a cut side's cell is the way to the goal over free ground: beyond the
   // box it ignores every wall the robot (or the swarm) knows there, and a robot at a long wall
@@ -565,7 +569,7 @@ void GoalField::coarse_sources(const MemoryMap& map) {
   const std::int32_t bh = std::min((map.height() - 1) >> k, (hi_y >> k) + 1) - by0 + 1;
   thread_local std::vector<std::uint8_t> blocks;
   map.block_flags(bx0, by0, bw, bh, k, blocks);
-  const std::uint8_t forbidden = rule_ == FieldRule::Explore ? (kMapSolid | kMapClosed) : (kMapSolid | kMapTight | kMapClosed);
+  const std::uint8_t forbidden = forbidden_flags(rule_);
   auto barred = [&](std::int32_t x, std::int32_t y) { return (blocks[static_cast<std::size_t>(y * bw + x)] & forbidden) != 0; };
   auto inside_box = [&](std::int32_t x, std::int32_t y) {
     return ((bx0 + x) << k) >= x0_ && ((bx0 + x + 1) << k) <= x0_ + w_ && ((by0 + y) << k) >= y0_ &&
@@ -672,10 +676,7 @@ void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle
 
 double GoalField::cost(std::uint8_t f) const {
   // Cost per metre of entering a cell; infinite where the rule forbids it.
-  const std::uint8_t forbidden = rule_ == FieldRule::Solid    ? kMapSolid
-                                 : rule_ == FieldRule::Explore ? (kMapSolid | kMapClosed)
-                                                               : (kMapSolid | kMapTight | kMapClosed);
-  if (f & forbidden) return kInfinity;
+  if (f & forbidden_flags(rule_)) return kInfinity;
   if (rule_ == FieldRule::Solid) return 1.0;
   double c = 1.0;
   if (f & kMapTight) c = tight_cost_;

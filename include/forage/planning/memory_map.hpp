@@ -259,8 +259,9 @@ class GoalField {
   /// The value a source holds at box cell (x, y): the goal's cell 0, a cut side's cell its
   /// octile distance plus its rim_extra_; infinite for any other cell.
   double seed(std::int32_t x, std::int32_t y) const;
-  /// Fills rim_extra_ for the cut sides that hold sources, from a coarse field of the map: the
-  /// hierarchical step of issue 14.4, so that a cut box knows the walls beyond it.
+  /// Fills rim_extra_ (empty on entry) for the cut sides that hold sources, from a coarse field
+  /// of the map: the hierarchical step of issue 14.4, so that a cut box knows the walls beyond
+  /// it.
   void coarse_sources(const MemoryMap& map);
   /// The coarse field has at most this many blocks a side: its blocks are 8 cells a side, or
   /// the least power of two more that keeps within it (about 65 k blocks, a fortieth of a
