@@ -67,6 +67,8 @@ BENCHMARK(BM_MemoryField)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillise
 // the box is 249 cells a side. The whole arena is known: a wall every 6 m, as BM_MemoryField's.
 // Arg 1 takes in the walls beyond the box (walls_beyond, the coarse field over every known
 // block): its cost when a robot's window has grown, against Arg 0, the octile bound alone.
+// Arg 2 is Arg 0 focused on the robot as swbfo focuses it (one sensor range, 15 m): the cells
+// it values, of the box's, are in `valued`.
 void BM_CutField(benchmark::State& state) {
   const double side = 1000.0;
   MemoryMap map({{0.0, 0.0}, {side, side}}, 0.25);
@@ -79,13 +81,15 @@ void BM_CutField(benchmark::State& state) {
   GoalField field;
   const Vec2 robot{10.0, 10.0}, goal{990.0, 990.0};
   for (auto _ : state) {
-    field.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 30.0, 2.0, state.range(0) != 0);
+    field.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, 30.0, 2.0, state.range(0) == 1,
+                  state.range(0) == 2 ? 15.0 : GoalField::kInfinity);
     benchmark::DoNotOptimize(field.at(robot));
   }
   state.counters["cells"] = static_cast<double>(field.cells());
+  state.counters["valued"] = static_cast<double>(field.valued_cells());
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CutField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutField)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace forage

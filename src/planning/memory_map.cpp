@@ -416,7 +416,7 @@ void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>*
 
 void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos,
                         FieldRule rule, double vo_cost, double roomy_cost, double tight_cost, double window, double unknown_cost,
-                        bool walls_beyond) {
+                        bool walls_beyond, double focus) {
   map_ = &map;
   constexpr std::int32_t kBorder = 4;
   const auto [gx, gy] = map.cell_of(goal);
@@ -494,12 +494,23 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   for (std::vector<double>& e : rim_extra_) e.clear();
   if (walls_beyond) coarse_sources(map);
   load_flags(map, vos, flags_);
+  // The focus's heuristic counts each cell of octile distance at the least any cell may cost
+  // under the rule, whatever the map: the map may change before update(), and a cell that
+  // became cheaper than the heuristic counts would break the bound's soundness.
+  fx_ = rx - x0_;
+  fy_ = ry - y0_;
+  focus_ = focus;
+  double least = kInfinity;
+  for (int f = 0; f < 256; ++f) least = std::min(least, cost(static_cast<std::uint8_t>(f)));
+  focus_scale_ = std::isfinite(focus) ? least * map.resolution() * (1.0 - 1e-9) : 0.0;
   load_costs();
   solve();
 }
 
-void GoalField::solve() {
+void GoalField::solve() const {
   value_.assign(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), kInfinity);
+  bound_ = kInfinity;
+  partial_ = false;
   // Dijkstra from the goal cell, which is a source whatever it holds (the goal is in free space;
   // its cell may still touch an obstacle's margin); or from the sides cut off.
   thread_local std::vector<Item> sources;
@@ -524,7 +535,7 @@ void GoalField::solve() {
       source(x, h_ - 1);
     }
   }
-  propagate(sources);
+  propagate(sources, std::isfinite(focus_));
 }
 
 bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x0_ + w_ && gy_ < y0_ + h_; }
@@ -746,15 +757,13 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
 }
 
 template <class Lowered>
-void GoalField::relax_from(std::uint32_t k, Lowered&& lowered) {
-  const std::int32_t x = static_cast<std::int32_t>(k % static_cast<std::uint32_t>(w_));
-  const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
+void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const {
   if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
-    for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t, std::int32_t, std::uint32_t nk) {
+    for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t nx, std::int32_t ny, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
-        lowered(candidate, nk);
+        lowered(candidate, nk, nx, ny);
       }
     });
     return;
@@ -765,28 +774,28 @@ void GoalField::relax_from(std::uint32_t k, Lowered&& lowered) {
   const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
   const auto w = static_cast<std::uint32_t>(w_);
   const double east = t_cost[k + 1], west = t_cost[k - 1], north = t_cost[k + w], south = t_cost[k - w];
-  auto enter = [&](std::uint32_t nk, double c, double length) {
+  auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx, std::int32_t dy) {
     if (c == kInfinity) return;
     const double candidate = v + length * c;
     if (candidate < value_[nk]) {
       value_[nk] = candidate;
-      lowered(candidate, nk);
+      lowered(candidate, nk, x + dx, y + dy);
     }
   };
-  enter(k + 1, east, straight);
-  enter(k - 1, west, straight);
-  enter(k + w, north, straight);
-  enter(k - w, south, straight);
+  enter(k + 1, east, straight, 1, 0);
+  enter(k - 1, west, straight, -1, 0);
+  enter(k + w, north, straight, 0, 1);
+  enter(k - w, south, straight, 0, -1);
   // A diagonal step may not cut the corner of a cell it may not enter (but under the Solid rule).
   const bool corners = rule_ != FieldRule::Solid;
   auto open = [&](double a, double b) { return !corners || (a != kInfinity && b != kInfinity); };
-  if (open(east, north)) enter(k + w + 1, t_cost[k + w + 1], diagonal);
-  if (open(east, south)) enter(k - w + 1, t_cost[k - w + 1], diagonal);
-  if (open(west, north)) enter(k + w - 1, t_cost[k + w - 1], diagonal);
-  if (open(west, south)) enter(k - w - 1, t_cost[k - w - 1], diagonal);
+  if (open(east, north)) enter(k + w + 1, t_cost[k + w + 1], diagonal, 1, 1);
+  if (open(east, south)) enter(k - w + 1, t_cost[k - w + 1], diagonal, 1, -1);
+  if (open(west, north)) enter(k + w - 1, t_cost[k + w - 1], diagonal, -1, 1);
+  if (open(west, south)) enter(k - w - 1, t_cost[k - w - 1], diagonal, -1, -1);
 }
 
-void GoalField::propagate(std::vector<Item>& sources) {
+void GoalField::propagate(std::vector<Item>& sources, bool find_bound) const {
   if (sources.empty()) return;
   // Dijkstra from the sources, which already hold their values, on Dial's buckets (Dial 1969)
   // rather than a binary heap, whose sifting was two thirds of a field's time (issue 14.4).
@@ -798,74 +807,144 @@ void GoalField::propagate(std::vector<Item>& sources) {
   // reaches at most `span` buckets ahead, so a ring of that many buckets holds them all. When
   // the costs' range asks for more than kMaxBuckets, or the values are too large to number
   // their buckets exactly, a binary heap instead.
+  //
+  // Focused (focus_ finite), cells are taken by value plus heuristic(), a lower bound on the
+  // way on to the robot's cell that no step lowers (A*'s order, with the robot as its goal; a
+  // step may then stay in its bucket, and a cell lowered within a bucket is taken again), and
+  // every cell whose value plus heuristic() is at or above bound_ is left without a value:
+  // the way from the robot, and every way within focus_ of it, runs through lower cells only,
+  // so the cells below bound_ hold the values the whole box would (issue 14.4).
+  const bool focused = std::isfinite(focus_);
+  const auto w = static_cast<std::uint32_t>(w_);
+  auto key_of = [&](double v, std::int32_t x, std::int32_t y) { return focused ? v + heuristic(x, y) : v; };
+  const auto focus_k = static_cast<std::uint32_t>(fy_ * w_ + fx_);
+  // A cell left out by the bound holds no value: the cells below it do not depend on it.
+  auto leave = [&](std::uint32_t k) {
+    const auto x = static_cast<std::int32_t>(k % w), y = static_cast<std::int32_t>(k / w);
+    if (std::isfinite(value_[k]) && value_[k] + heuristic(x, y) >= bound_) {
+      value_[k] = kInfinity;
+      partial_ = true;
+    }
+  };
+  struct Keyed {
+    double key, value;
+    std::uint32_t k;
+  };
+  thread_local std::vector<Keyed> keyed;
+  keyed.clear();
+  for (const auto& [v, k] : sources) {
+    keyed.push_back({key_of(v, static_cast<std::int32_t>(k % w), static_cast<std::int32_t>(k / w)), v, k});
+  }
+  sources.clear();
   const double least_step = map_->resolution() * t_cost_least;
-  const double ratio = t_cost_most / t_cost_least;
+  const double ratio = t_cost_most / t_cost_least + (focused ? focus_scale_ / least_step : 0.0);
   constexpr double kMaxBuckets = 4096.0;
   const double span = std::ceil(2.0 * std::numbers::sqrt2 * ratio) + 3.0;
   const double inv_width = 2.0 / least_step;
-  double most = 0.0;
-  for (const Item& item : sources) most = std::max(most, item.first);
+  double most = 0.0, least = kInfinity;
+  for (const Keyed& s : keyed) {
+    most = std::max(most, s.key);
+    least = std::min(least, s.key);
+  }
   // Values below 2^40 bucket widths: a step of at least two widths always moves at least one bucket on.
-  const double most_value = most + static_cast<double>(value_.size()) * std::numbers::sqrt2 * map_->resolution() * t_cost_most;
+  const double most_value = most + static_cast<double>(value_.size()) * std::numbers::sqrt2 * map_->resolution() * t_cost_most +
+                            (focused ? static_cast<double>(w_ + h_) * focus_scale_ : 0.0);
   if (!(least_step > 0.0) || !(span <= kMaxBuckets) || !(most_value * inv_width < 0x1p40)) {
-    std::make_heap(sources.begin(), sources.end(), std::greater<>{});
-    while (!sources.empty()) {
-      std::pop_heap(sources.begin(), sources.end(), std::greater<>{});
-      const auto [v, k] = sources.back();
-      sources.pop_back();
-      if (v > value_[k]) continue;
-      relax_from(k, [&](double lowered, std::uint32_t nk) {
-        sources.push_back({lowered, nk});
-        std::push_heap(sources.begin(), sources.end(), std::greater<>{});
+    thread_local std::vector<Item> heap;
+    heap.clear();
+    for (const Keyed& s : keyed) heap.push_back({s.key, s.k});
+    std::make_heap(heap.begin(), heap.end(), std::greater<>{});
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+      const auto [key, k] = heap.back();
+      const auto x = static_cast<std::int32_t>(k % w), y = static_cast<std::int32_t>(k / w);
+      if (key > key_of(value_[k], x, y)) {
+        heap.pop_back();
+        continue;
+      }
+      if (key >= bound_) break;  // and every key after it: the rest hold no value
+      heap.pop_back();
+      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) {
+        heap.push_back({key_of(lowered, nx, ny), nk});
+        std::push_heap(heap.begin(), heap.end(), std::greater<>{});
       });
+      if (find_bound && k == focus_k) {
+        bound_ = value_[k] + focus_;
+        find_bound = false;
+      }
     }
+    for (const Item& item : heap) leave(item.second);
     return;
   }
-  auto bucket_of = [inv_width](double v) { return static_cast<std::int64_t>(v * inv_width); };  // v >= 0
+  auto bucket_of = [inv_width](double key) { return static_cast<std::int64_t>(key * inv_width); };  // key >= 0
   // A ring that holds the sources' buckets as well takes them all at once; wider apart, they are
   // sorted and join the ring as it comes within reach of them.
-  double least = kInfinity;
-  for (const Item& item : sources) least = std::min(least, item.first);
   // The ring's length is a power of two, so that a bucket's slot is a mask, not a division.
   constexpr std::int64_t kMostSlots = 1 << 14;
   std::int64_t slots = static_cast<std::int64_t>(span);
   if (const std::int64_t all = bucket_of(most) - bucket_of(least) + slots; all <= kMostSlots) {
     slots = all;
   } else {
-    std::sort(sources.begin(), sources.end());
+    std::sort(keyed.begin(), keyed.end(),
+              [](const Keyed& a, const Keyed& b) { return a.key != b.key ? a.key < b.key : a.k < b.k; });
   }
   slots = static_cast<std::int64_t>(std::bit_ceil(static_cast<std::uint64_t>(slots)));
   const std::int64_t mask = slots - 1;
   thread_local std::vector<std::vector<Item>> buckets;
   if (buckets.size() < static_cast<std::size_t>(slots)) buckets.resize(static_cast<std::size_t>(slots));
+  thread_local std::vector<std::uint32_t> beyond;  // taken at or above the bound
+  beyond.clear();
   std::size_t next = 0, live = 0;
   std::int64_t at = bucket_of(least);
   for (;;) {
+    // Past the bound (a bucket's keys may lie a rounding below its index): nothing more to take.
+    if (focused && !find_bound && static_cast<double>(at - 1) >= bound_ * inv_width) break;
     // The sources within reach of the buckets join them.
-    for (; next < sources.size() && bucket_of(sources[next].first) < at + slots; ++next) {
-      buckets[static_cast<std::size_t>(bucket_of(sources[next].first) & mask)].push_back(sources[next]);
+    for (; next < keyed.size() && bucket_of(keyed[next].key) < at + slots; ++next) {
+      buckets[static_cast<std::size_t>(bucket_of(keyed[next].key) & mask)].push_back({keyed[next].value, keyed[next].k});
       ++live;
     }
     if (live == 0) {
-      if (next == sources.size()) break;
-      at = bucket_of(sources[next].first);
+      if (next == keyed.size()) break;
+      at = bucket_of(keyed[next].key);
       continue;
     }
     std::vector<Item>& bucket = buckets[static_cast<std::size_t>(at & mask)];
+    bool focus_taken = false;
     for (std::size_t i = 0; i < bucket.size(); ++i) {
       const auto [v, k] = bucket[i];
       if (v > value_[k]) continue;
-      relax_from(k, [&](double lowered, std::uint32_t nk) {
-        const std::int64_t b = bucket_of(lowered);
-        assert(b > at && b < at + slots);
+      const auto x = static_cast<std::int32_t>(k % w), y = static_cast<std::int32_t>(k / w);
+      if (focused && v + heuristic(x, y) >= bound_) {
+        beyond.push_back(k);
+        continue;
+      }
+      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) {
+        const std::int64_t b = bucket_of(key_of(lowered, nx, ny));
+        assert(b >= at && b < at + slots);
         buckets[static_cast<std::size_t>(b & mask)].push_back({lowered, nk});
         ++live;
       });
+      focus_taken = focus_taken || (find_bound && k == focus_k);
     }
     live -= bucket.size();
     bucket.clear();
+    if (focus_taken) {
+      // Every key taken so far lies below the bucket after this one.
+      bound_ = std::max(value_[focus_k] + focus_, static_cast<double>(at + 2) / inv_width);
+      find_bound = false;
+    }
     ++at;
   }
+  // What the bound left: the queued cells (and the sources not yet joined) hold no value.
+  if (live > 0) {
+    for (std::int64_t s = 0; s < slots; ++s) {
+      for (const Item& item : buckets[static_cast<std::size_t>(s)]) leave(item.second);
+      buckets[static_cast<std::size_t>(s)].clear();
+    }
+  }
+  for (; next < keyed.size(); ++next) leave(keyed[next].k);
+  for (std::uint32_t k : beyond) leave(k);
 }
 
 template <class F>
@@ -993,7 +1072,7 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
   };
   for (std::uint32_t k : lost_cells) settle(k);
   for (std::uint32_t k : cheaper) settle(k);
-  propagate(settled);
+  propagate(settled, false);
   return true;
 }
 
@@ -1046,23 +1125,28 @@ bool GoalField::step_down(std::int32_t& x, std::int32_t& y, double& v) const {
   if (!(std::isfinite(v) && v > 0.0)) return false;
   std::int32_t bx = x, by = y;
   double best = v;
-  auto consider = [&](double n, int dx, int dy) {
+  // Box cell (cx, cy), index k, at (dx, dy) from (x, y). A cell without a value in a focused
+  // field lies at or above the bound, so its value is at least the bound less its heuristic:
+  // when that is no lower than the best so far, it is no step down, and nothing need be
+  // computed to know it (the neighbours of a way down through ground that costs 1e5 a metre).
+  auto consider = [&](std::int32_t cx, std::int32_t cy, std::size_t k, int dx, int dy) {
+    double n = value_[k];
+    if (n == kInfinity && partial_ && bound_ - heuristic(cx, cy) < best) n = read_beyond(k);
     if (n < best) {
       best = n;
       bx = x + dx;
       by = y + dy;
     }
   };
-  // Inside the box's rim, the nine values straight from the box, without cell_value()'s
-  // bounds tests; at the rim through it. The same values in the same order either way.
-  if (x > x0_ && y > y0_ && x < x0_ + w_ - 1 && y < y0_ + h_ - 1) {
-    const double* c = &value_[static_cast<std::size_t>((y - y0_) * w_ + (x - x0_))];
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) consider(c[dy * w_ + dx], dx, dy);
-    }
-  } else {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) consider(cell_value(x + dx, y + dy), dx, dy);
+  // Inside the box's rim, the nine cells without bounds tests; at the rim only those in the box.
+  // The same values in the same order either way.
+  const std::int32_t cx = x - x0_, cy = y - y0_;
+  const bool inside = cx > 0 && cy > 0 && cx < w_ - 1 && cy < h_ - 1;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const std::int32_t nx = cx + dx, ny = cy + dy;
+      if (!inside && (nx < 0 || ny < 0 || nx >= w_ || ny >= h_)) continue;
+      consider(nx, ny, static_cast<std::size_t>(ny * w_ + nx), dx, dy);
     }
   }
   if (bx == x && by == y) return false;
@@ -1074,14 +1158,35 @@ bool GoalField::step_down(std::int32_t& x, std::int32_t& y, double& v) const {
 
 double GoalField::cell_value(std::int32_t ix, std::int32_t iy) const {
   if (ix < x0_ || iy < y0_ || ix >= x0_ + w_ || iy >= y0_ + h_) return kInfinity;
-  return value_[static_cast<std::size_t>((iy - y0_) * w_ + (ix - x0_))];
+  return read(static_cast<std::size_t>((iy - y0_) * w_ + (ix - x0_)));
+}
+
+double GoalField::read_beyond(std::size_t k) const {
+  // A cell the rule lets the field enter, without a value in a focused field: it may lie beyond
+  // the focus only, so every value is computed first. (A cell the rule forbids has none in the
+  // whole box either, but for the goal's, which always has its value.)
+  if ((flags_[k] & forbidden_flags(rule_)) == 0) {
+    complete();
+  }
+  return value_[k];
+}
+
+void GoalField::complete() const {
+  if (!partial_) return;
+  focus_ = kInfinity;  // and so, unfocused, for the field's repairs too
+  load_costs();
+  solve();
+}
+
+std::size_t GoalField::valued_cells() const {
+  return static_cast<std::size_t>(std::count_if(value_.begin(), value_.end(), [](double v) { return std::isfinite(v); }));
 }
 
 double GoalField::at(Vec2 p) const {
   std::int32_t ix = 0, iy = 0;
   Vec2 c;
   if (!locate(p, ix, iy, c)) return kInfinity;
-  return value_[static_cast<std::size_t>((iy - y0_) * w_ + (ix - x0_))] + distance(p, c);
+  return read(static_cast<std::size_t>((iy - y0_) * w_ + (ix - x0_))) + distance(p, c);
 }
 
 }  // namespace forage

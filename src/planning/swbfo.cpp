@@ -504,9 +504,13 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   // Once the window has grown (the box held no way, or brought no progress), a cut box's sides
   // take in the walls known beyond it as well.
   auto grown = [&] { return window_margin_ > first_window(obs); };
+  // Focused on the robot: the values that can matter to it before the next refresh, those of the
+  // ways from it and of every way within its sensor range of them (what it reads lies within its
+  // view); any other is computed when read.
+  const double focus = obs.sensor_range;
   for (; !repaired;) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
-                   params_.unknown_cost, grown());
+                   params_.unknown_cost, grown(), focus);
     if (std::isfinite(field_near(p)) || !std::isfinite(window_margin_)) break;
     grow_window();
   }
@@ -516,7 +520,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   // The last has none only when the solid cells cut the robot off from its goal.
   auto explore = [&] {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Explore, 3.0, 4.0, 16.0, GoalField::kInfinity,
-                   params_.unknown_cost, grown());
+                   params_.unknown_cost, grown(), focus);
   };
   if (!repaired && !std::isfinite(field_near(p))) explore();
   if (!repaired && !std::isfinite(field_near(p))) {

@@ -198,6 +198,92 @@ TEST(GoalField, HoldsTheValuesOfAHeapDijkstraToTheBit) {
   }
 }
 
+// A robot's field focused on it (issue 14.4): only the cells whose value plus their octile
+// distance to the robot lies within the focus of the robot's value are computed, and a read of
+// any other computes the rest first. Every read must give the whole box's value to the bit; the
+// way down from the robot must be read without computing the rest; and the focus must leave
+// cells out, or it saves nothing. Buckets (unknown ground at 2) and the heap (at 1e5), both
+// rules swbfo focuses, a box holding the goal and a box cut round the robot.
+TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
+  int fewer = 0, cases = 0;
+  for (const double unknown : {2.0, 1e5}) {
+    for (const FieldRule rule : {FieldRule::Plan, FieldRule::Explore}) {
+      for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        std::mt19937_64 rng(seed);
+        const bool cut = seed % 2 == 0;
+        MemoryMap map({{0.0, 0.0}, {cut ? 400.0 : 40.0, 40.0}}, 0.25);
+        scatter(map, rng, 140, {20.0, 20.0}, 19.0);
+        for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
+        map.add(0, 0, kMapSeen);
+        map.add(map.width() - 1, map.height() - 1, kMapSeen);
+        const std::vector<VirtualObstacle> vos{{.center = {14.0, 25.0}, .radius = 3.0}};
+        const Vec2 robot{6.0, 5.0}, goal = cut ? Vec2{390.0, 33.0} : Vec2{31.0, 33.0};
+        const double window = cut ? 10.0 : GoalField::kInfinity;
+        GoalField whole, focused;
+        whole.compute(map, goal, robot, vos, rule, 3.0, 4.0, 16.0, window, unknown);
+        focused.compute(map, goal, robot, vos, rule, 3.0, 4.0, 16.0, window, unknown, false, 8.0);
+        SCOPED_TRACE(testing::Message() << "unknown " << unknown << " rule " << static_cast<int>(rule) << " seed " << seed);
+        ASSERT_EQ(focused.cut(), cut);
+        if (!std::isfinite(whole.at(robot))) continue;
+        ++cases;
+        const std::size_t valued = focused.valued_cells();
+        fewer += valued < whole.valued_cells() ? 1 : 0;
+        // The way down, and every neighbour of it step_down() reads, lie within the focus.
+        EXPECT_EQ(focused.descent(robot, 4000), whole.descent(robot, 4000));
+        EXPECT_EQ(focused.valued_cells(), valued);
+        for (int y = 0; y < map.height(); ++y) {
+          for (int x = 0; x < map.width(); x += cut ? 7 : 1) {
+            const Vec2 c = map.center(x, y);
+            ASSERT_EQ(focused.at(c), whole.at(c)) << "cell " << x << ", " << y;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(cases, 20);
+  EXPECT_EQ(fewer, cases);
+}
+
+// The same through repairs: update() keeps the focus of compute(), and its reads give what a
+// field of the whole box computed anew on the new map gives (ARepairedFieldEqualsOneComputedAnew's
+// changes: dearer, blocked and cheaper ground, a virtual obstacle, closed ways opened, and a
+// wall round the robot that sends update() to solve the box anew).
+TEST(FieldFocus, ARepairedFocusedFieldReadsAsOneComputedAnew) {
+  int partial = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    MemoryMap map({{0.0, 0.0}, {100.0, 100.0}}, 0.25);
+    const Vec2 robot{50.0, 50.0};
+    const Vec2 goal = seed % 2 == 0 ? Vec2{95.0, 80.0} : Vec2{56.0, 47.0};
+    scatter(map, rng, 60, robot, 12.0);
+    std::vector<VirtualObstacle> vos;
+    GoalField repaired;
+    repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0, false, 3.0);
+    for (int round = 0; round < 5; ++round) {
+      scatter(map, rng, 15, robot, 12.0);
+      if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
+      if (round == 2) map.clear_closed();
+      if (round == 4) {
+        for (int k = 0; k < 400; ++k) {
+          const auto [ix, iy] = map.cell_of(robot + from_angle(k * 0.0157) * 4.0);
+          if (k > 20) map.add(ix, iy, kMapRoomy | kMapTight | kMapSolid);
+        }
+      }
+      ASSERT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
+      GoalField fresh;
+      fresh.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
+      SCOPED_TRACE(testing::Message() << "seed " << seed << " round " << round);
+      partial += repaired.valued_cells() < fresh.valued_cells() ? 1 : 0;
+      // Read through a copy: reading the whole box computes the rest, and the next round must
+      // repair a focused field.
+      GoalField read = repaired;
+      EXPECT_EQ(read.descent(robot, 4000), fresh.descent(robot, 4000));
+      expect_same_field(read, fresh, map, robot, 12.0);
+    }
+  }
+  EXPECT_GE(partial, 40);  // of 60 rounds: the repairs kept the focus
+}
+
 TEST(SwarmLayer, AMapReadingTheLayerGivesTheFieldOfAMergedMap) {
   std::mt19937_64 rng(7);
   const Aabb bounds{{0.0, 0.0}, {100.0, 100.0}};

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <span>
 #include <unordered_map>
 #include <unordered_set>
@@ -200,9 +201,16 @@ class GoalField {
   /// beyond (under FieldRule::Solid, every side cut off) hold the octile distance to the
   /// goal's cell. With walls_beyond (but under FieldRule::Solid), they hold what the walls
   /// known beyond the box add to it as well, from a coarse field of the map (coarse_sources()).
+  /// focus: when finite [m], the box's values are computed only where they can matter to a
+  /// robot near where it is now (a focused Dijkstra, as A* focuses one on its start): at the
+  /// cells whose value plus their octile distance to the robot's cell (at the least cost a cell
+  /// may have) is less than the robot's value plus focus. A cell outside that is computed when
+  /// first read: at(), descent() and step_down() read every value as the whole box would give
+  /// it, to the bit, and update() keeps the same focus (issue 14.4).
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
-               double window = kInfinity, double unknown_cost = 1.0, bool walls_beyond = false);
+               double window = kInfinity, double unknown_cost = 1.0, bool walls_beyond = false,
+               double focus = kInfinity);
 
   /// Brings the field up to date with map and vos (changed since compute() or the last update)
   /// over the same box, goal, rule, costs and cut sides' sources, repairing only the cells whose
@@ -230,6 +238,9 @@ class GoalField {
   FieldRule rule() const { return rule_; }
   std::pair<std::int32_t, std::int32_t> goal_cell() const { return {gx_, gy_}; }
   std::size_t cells() const { return value_.size(); }
+  /// The cells that hold a value now (of cells()): fewer than the box's reachable cells while
+  /// the field is focused and no read has asked for a value beyond its focus.
+  std::size_t valued_cells() const;
 
   /// Most cells a side of the field's box: 768, beyond every arena of scenarios/ at 0.5 m.
   static constexpr std::int32_t kMaxSide = 768;
@@ -279,11 +290,29 @@ class GoalField {
   /// Lowers the neighbours that (box index) k's value steps into more cheaply, and calls
   /// lowered(value, index) for each.
   template <class Lowered>
-  void relax_from(std::uint32_t k, Lowered&& lowered);
-  /// Dijkstra from sources, cells already holding their values; sources is used up.
-  void propagate(std::vector<Item>& sources);
-  /// Every value of the box anew, from the seeds, with the flags and costs loaded.
-  void solve();
+  void relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const;
+  /// Dijkstra from sources, cells already holding their values; sources is used up. Focused,
+  /// it takes cells by value plus heuristic() and leaves those from bound_ on without a value.
+  /// find_bound: bound_ is set once the focus cell is taken, to its value plus focus_.
+  void propagate(std::vector<Item>& sources, bool find_bound) const;
+  /// Every value of the box anew, from the seeds, with the flags and costs loaded; focused,
+  /// bound_ anew from the robot's value.
+  void solve() const;
+  /// The focused search's lower bound on the way from box cell (x, y) to the focus cell.
+  double heuristic(std::int32_t x, std::int32_t y) const {
+    const double dx = std::abs(x - fx_), dy = std::abs(y - fy_);
+    return (std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy)) * focus_scale_;
+  }
+  /// A value read: the box cell k's, with every value computed first when k has none for want
+  /// of the focus only.
+  double read(std::size_t k) const {
+    const double v = value_[k];
+    return v != kInfinity || !partial_ ? v : read_beyond(k);
+  }
+  /// read() of a cell without a value in a field with cells left out.
+  double read_beyond(std::size_t k) const;
+  /// Every value of a focused field that has cells without one, and no focus from then on.
+  void complete() const;
   /// update() gives up repairing, and solves the box anew, once more than the box's cells
   /// divided by this lost their values: an eighth, the cheaper way on BM_SwarmMemory (a
   /// quarter and a half were slower).
@@ -298,8 +327,20 @@ class GoalField {
   // known beyond the box add to the octile distance of the way from the cell to the goal
   // (coarse_sources()); infinite where the coarse field has no way; empty: nothing.
   std::array<std::vector<double>, 4> rim_extra_;
-  std::vector<double> value_;
+  // The values are mutable because a focused field computes the ones beyond its focus on the
+  // first read that needs them: reading stays a const act, and gives what the box holds.
+  mutable std::vector<double> value_;
   std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
+  // The focus: the robot's box cell at compute(), the margin [m] (infinite: none), the metres
+  // per cell of octile distance of heuristic() (a hair under the least cost any cell may have,
+  // so that a step never lowers value + heuristic, whatever the rounding), and the bound on
+  // value + heuristic below which every cell holds its value; partial_ when cells at or above
+  // it hold none.
+  std::int32_t fx_ = 0, fy_ = 0;
+  mutable double focus_ = kInfinity;
+  double focus_scale_ = 0.0;
+  mutable double bound_ = kInfinity;
+  mutable bool partial_ = false;
   std::int32_t gx_ = 0, gy_ = 0;     // the goal's cell
   FieldRule rule_ = FieldRule::Plan;
   double vo_cost_ = 3.0, roomy_cost_ = 4.0, tight_cost_ = 16.0, unknown_cost_ = 1.0;
