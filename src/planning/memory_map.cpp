@@ -756,8 +756,11 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
   return value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c;
 }
 
+// relax_from(), its steps and propagate()'s push are inlined by force: once propagate() had a
+// focused twin, GCC 12 left the push out of line, and a field took a fifth longer
+// (BM_MemoryField/200, 3.7 against 4.5 ms).
 template <class Lowered>
-void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const {
+[[gnu::always_inline]] inline void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const {
   if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
     for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t nx, std::int32_t ny, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
@@ -774,7 +777,7 @@ void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowe
   const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
   const auto w = static_cast<std::uint32_t>(w_);
   const double east = t_cost[k + 1], west = t_cost[k - 1], north = t_cost[k + w], south = t_cost[k - w];
-  auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx, std::int32_t dy) {
+  auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx, std::int32_t dy) __attribute__((always_inline)) {
     if (c == kInfinity) return;
     const double candidate = v + length * c;
     if (candidate < value_[nk]) {
@@ -796,6 +799,15 @@ void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowe
 }
 
 void GoalField::propagate(std::vector<Item>& sources, bool find_bound) const {
+  if (std::isfinite(focus_)) {
+    propagate_as<true>(sources, find_bound);
+  } else {
+    propagate_as<false>(sources, find_bound);
+  }
+}
+
+template <bool kFocused>
+void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const {
   if (sources.empty()) return;
   // Dijkstra from the sources, which already hold their values, on Dial's buckets (Dial 1969)
   // rather than a binary heap, whose sifting was two thirds of a field's time (issue 14.4).
@@ -814,7 +826,7 @@ void GoalField::propagate(std::vector<Item>& sources, bool find_bound) const {
   // every cell whose value plus heuristic() is at or above bound_ is left without a value:
   // the way from the robot, and every way within focus_ of it, runs through lower cells only,
   // so the cells below bound_ hold the values the whole box would (issue 14.4).
-  const bool focused = std::isfinite(focus_);
+  constexpr bool focused = kFocused;
   const auto w = static_cast<std::uint32_t>(w_);
   auto key_of = [&](double v, std::int32_t x, std::int32_t y) { return focused ? v + heuristic(x, y) : v; };
   const auto focus_k = static_cast<std::uint32_t>(fy_ * w_ + fx_);
@@ -919,7 +931,7 @@ void GoalField::propagate(std::vector<Item>& sources, bool find_bound) const {
         beyond.push_back(k);
         continue;
       }
-      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) {
+      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) __attribute__((always_inline)) {
         const std::int64_t b = bucket_of(key_of(lowered, nx, ny));
         assert(b >= at && b < at + slots);
         buckets[static_cast<std::size_t>(b & mask)].push_back({lowered, nk});

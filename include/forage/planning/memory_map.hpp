@@ -295,6 +295,9 @@ class GoalField {
   /// it takes cells by value plus heuristic() and leaves those from bound_ on without a value.
   /// find_bound: bound_ is set once the focus cell is taken, to its value plus focus_.
   void propagate(std::vector<Item>& sources, bool find_bound) const;
+  /// propagate() with the focus's work compiled in or out.
+  template <bool kFocused>
+  void propagate_as(std::vector<Item>& sources, bool find_bound) const;
   /// Every value of the box anew, from the seeds, with the flags and costs loaded; focused,
   /// bound_ anew from the robot's value.
   void solve() const;
