@@ -757,8 +757,8 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
 }
 
 // relax_from(), its steps and propagate()'s push are inlined by force: once propagate() had a
-// focused twin, GCC 12 left the push out of line, and a field took a fifth longer
-// (BM_MemoryField/200, 3.7 against 4.5 ms).
+// focused twin, GCC 12 left them out of line, and a field took up to a fifth longer
+// (BM_MemoryField/200).
 template <class Lowered>
 [[gnu::always_inline]] inline void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const {
   if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
@@ -902,7 +902,19 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
   }
   slots = static_cast<std::int64_t>(std::bit_ceil(static_cast<std::uint64_t>(slots)));
   const std::int64_t mask = slots - 1;
-  thread_local std::vector<std::vector<Item>> buckets;
+  // A bucket's items and how many of them are live: a push is then a store, which no inlining
+  // decision can move out of the loop (a std::vector's push_back was, once propagate() had a
+  // focused twin, and a field took a fifth longer).
+  struct Bucket {
+    std::vector<Item> items;
+    std::size_t n = 0;
+    [[gnu::always_inline]] void push(Item item) {
+      if (n == items.size()) [[unlikely]] grow();
+      items[n++] = item;
+    }
+    [[gnu::noinline]] void grow() { items.resize(std::max<std::size_t>(16, 2 * n)); }
+  };
+  thread_local std::vector<Bucket> buckets;
   if (buckets.size() < static_cast<std::size_t>(slots)) buckets.resize(static_cast<std::size_t>(slots));
   thread_local std::vector<std::uint32_t> beyond;  // taken at or above the bound
   beyond.clear();
@@ -913,7 +925,7 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
     if (focused && !find_bound && static_cast<double>(at - 1) >= bound_ * inv_width) break;
     // The sources within reach of the buckets join them.
     for (; next < keyed.size() && bucket_of(keyed[next].key) < at + slots; ++next) {
-      buckets[static_cast<std::size_t>(bucket_of(keyed[next].key) & mask)].push_back({keyed[next].value, keyed[next].k});
+      buckets[static_cast<std::size_t>(bucket_of(keyed[next].key) & mask)].push({keyed[next].value, keyed[next].k});
       ++live;
     }
     if (live == 0) {
@@ -921,10 +933,10 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
       at = bucket_of(keyed[next].key);
       continue;
     }
-    std::vector<Item>& bucket = buckets[static_cast<std::size_t>(at & mask)];
+    Bucket& bucket = buckets[static_cast<std::size_t>(at & mask)];
     bool focus_taken = false;
-    for (std::size_t i = 0; i < bucket.size(); ++i) {
-      const auto [v, k] = bucket[i];
+    for (std::size_t i = 0; i < bucket.n; ++i) {
+      const auto [v, k] = bucket.items[i];
       if (v > value_[k]) continue;
       const auto x = static_cast<std::int32_t>(k % w), y = static_cast<std::int32_t>(k / w);
       if (focused && v + heuristic(x, y) >= bound_) {
@@ -934,13 +946,13 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
       relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) __attribute__((always_inline)) {
         const std::int64_t b = bucket_of(key_of(lowered, nx, ny));
         assert(b >= at && b < at + slots);
-        buckets[static_cast<std::size_t>(b & mask)].push_back({lowered, nk});
+        buckets[static_cast<std::size_t>(b & mask)].push({lowered, nk});
         ++live;
       });
       focus_taken = focus_taken || (find_bound && k == focus_k);
     }
-    live -= bucket.size();
-    bucket.clear();
+    live -= bucket.n;
+    bucket.n = 0;
     if (focus_taken) {
       // Every key taken so far lies below the bucket after this one.
       bound_ = std::max(value_[focus_k] + focus_, static_cast<double>(at + 2) / inv_width);
@@ -951,8 +963,9 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
   // What the bound left: the queued cells (and the sources not yet joined) hold no value.
   if (live > 0) {
     for (std::int64_t s = 0; s < slots; ++s) {
-      for (const Item& item : buckets[static_cast<std::size_t>(s)]) leave(item.second);
-      buckets[static_cast<std::size_t>(s)].clear();
+      Bucket& bucket = buckets[static_cast<std::size_t>(s)];
+      for (std::size_t i = 0; i < bucket.n; ++i) leave(bucket.items[i].second);
+      bucket.n = 0;
     }
   }
   for (; next < keyed.size(); ++next) leave(keyed[next].k);
