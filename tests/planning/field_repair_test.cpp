@@ -46,7 +46,14 @@ void expect_same_field(const GoalField& a, const GoalField& b, const MemoryMap& 
   EXPECT_GT(finite, 100);
 }
 
-TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
+/// Twelve maps, each changed round the robot five times (dearer, blocked and cheaper ground each
+/// time; a virtual obstacle in round 1; closed ways opened again in round 2; in round 4 a wall
+/// round the robot with one gap, which most values hung on, so that update() solves the box
+/// anew rather than repair it). After each, the field repaired with update() (focused on the
+/// robot when focus is finite) must read as one of the whole box computed anew on the new map.
+/// Returns in how many of the 60 rounds the repaired field left cells without a value.
+int repairs_read_as_fields_computed_anew(double focus) {
+  int partial = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     std::mt19937_64 rng(seed);
     MemoryMap map({{0.0, 0.0}, {100.0, 100.0}}, 0.25);
@@ -56,11 +63,8 @@ TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
     scatter(map, rng, 60, robot, 12.0);
     std::vector<VirtualObstacle> vos;
     GoalField repaired;
-    repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
+    repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0, false, focus);
     for (int round = 0; round < 5; ++round) {
-      // Dearer, blocked and cheaper ground, a virtual obstacle, and closed ways opened again;
-      // then a wall round the robot with one gap, which most values hung on: update() then
-      // solves the box anew rather than repair it.
       scatter(map, rng, 15, robot, 12.0);
       if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
       if (round == 2) map.clear_closed();
@@ -70,13 +74,23 @@ TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
           if (k > 20) map.add(ix, iy, kMapRoomy | kMapTight | kMapSolid);
         }
       }
-      ASSERT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
+      EXPECT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
       GoalField fresh;
       fresh.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
       SCOPED_TRACE(testing::Message() << "seed " << seed << " round " << round);
-      expect_same_field(repaired, fresh, map, robot, 12.0);
+      partial += repaired.valued_cells() < fresh.valued_cells() ? 1 : 0;
+      // Read through a copy: reading the whole box computes the rest of a focused field, and
+      // the next round must repair it focused.
+      const GoalField read = repaired;
+      EXPECT_EQ(read.descent(robot, 4000), fresh.descent(robot, 4000));
+      expect_same_field(read, fresh, map, robot, 12.0);
     }
   }
+  return partial;
+}
+
+TEST(FieldRepair, ARepairedFieldEqualsOneComputedAnew) {
+  EXPECT_EQ(repairs_read_as_fields_computed_anew(GoalField::kInfinity), 0);
 }
 
 TEST(FieldRepair, TooManyChangesLeaveTheFieldToBeComputedAnew) {
@@ -245,43 +259,10 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
 }
 
 // The same through repairs: update() keeps the focus of compute(), and its reads give what a
-// field of the whole box computed anew on the new map gives (ARepairedFieldEqualsOneComputedAnew's
-// changes: dearer, blocked and cheaper ground, a virtual obstacle, closed ways opened, and a
-// wall round the robot that sends update() to solve the box anew).
+// field of the whole box computed anew on the new map gives; at least 40 of the 60 repairs
+// must keep cells out, or the focus saves nothing.
 TEST(FieldFocus, ARepairedFocusedFieldReadsAsOneComputedAnew) {
-  int partial = 0;
-  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    std::mt19937_64 rng(seed);
-    MemoryMap map({{0.0, 0.0}, {100.0, 100.0}}, 0.25);
-    const Vec2 robot{50.0, 50.0};
-    const Vec2 goal = seed % 2 == 0 ? Vec2{95.0, 80.0} : Vec2{56.0, 47.0};
-    scatter(map, rng, 60, robot, 12.0);
-    std::vector<VirtualObstacle> vos;
-    GoalField repaired;
-    repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0, false, 3.0);
-    for (int round = 0; round < 5; ++round) {
-      scatter(map, rng, 15, robot, 12.0);
-      if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
-      if (round == 2) map.clear_closed();
-      if (round == 4) {
-        for (int k = 0; k < 400; ++k) {
-          const auto [ix, iy] = map.cell_of(robot + from_angle(k * 0.0157) * 4.0);
-          if (k > 20) map.add(ix, iy, kMapRoomy | kMapTight | kMapSolid);
-        }
-      }
-      ASSERT_TRUE(repaired.update(map, vos, repaired.cells())) << seed;
-      GoalField fresh;
-      fresh.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0);
-      SCOPED_TRACE(testing::Message() << "seed " << seed << " round " << round);
-      partial += repaired.valued_cells() < fresh.valued_cells() ? 1 : 0;
-      // Read through a copy: reading the whole box computes the rest, and the next round must
-      // repair a focused field.
-      GoalField read = repaired;
-      EXPECT_EQ(read.descent(robot, 4000), fresh.descent(robot, 4000));
-      expect_same_field(read, fresh, map, robot, 12.0);
-    }
-  }
-  EXPECT_GE(partial, 40);  // of 60 rounds: the repairs kept the focus
+  EXPECT_GE(repairs_read_as_fields_computed_anew(3.0), 40);
 }
 
 TEST(SwarmLayer, AMapReadingTheLayerGivesTheFieldOfAMergedMap) {
