@@ -760,7 +760,8 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
 // focused twin, GCC 12 left them out of line, and a field took up to a fifth longer
 // (BM_MemoryField/200).
 template <class Lowered>
-[[gnu::always_inline]] inline void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y, Lowered&& lowered) const {
+[[gnu::always_inline]] inline void GoalField::relax_from(std::uint32_t k, std::int32_t x, std::int32_t y,
+                                                         Lowered&& lowered) const {
   if (x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1) {
     for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t nx, std::int32_t ny, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
@@ -777,7 +778,8 @@ template <class Lowered>
   const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
   const auto w = static_cast<std::uint32_t>(w_);
   const double east = t_cost[k + 1], west = t_cost[k - 1], north = t_cost[k + w], south = t_cost[k - w];
-  auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx, std::int32_t dy) __attribute__((always_inline)) {
+  auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx,
+                   std::int32_t dy) __attribute__((always_inline)) {
     if (c == kInfinity) return;
     const double candidate = v + length * c;
     if (candidate < value_[nk]) {
@@ -943,7 +945,8 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
         beyond.push_back(k);
         continue;
       }
-      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx, std::int32_t ny) __attribute__((always_inline)) {
+      relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx,
+                              std::int32_t ny) __attribute__((always_inline)) {
         const std::int64_t b = bucket_of(key_of(lowered, nx, ny));
         assert(b >= at && b < at + slots);
         buckets[static_cast<std::size_t>(b & mask)].push({lowered, nk});
