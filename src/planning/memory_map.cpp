@@ -507,6 +507,10 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   solve();
 }
 
+inline double GoalField::heuristic(std::int32_t x, std::int32_t y) const {
+  return octile_distance(x, y, fx_, fy_) * focus_scale_;
+}
+
 void GoalField::solve() const {
   value_.assign(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), kInfinity);
   bound_ = kInfinity;

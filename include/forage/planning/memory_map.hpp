@@ -29,7 +29,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numbers>
 #include <span>
 #include <unordered_map>
 #include <unordered_set>
@@ -302,10 +301,7 @@ class GoalField {
   /// bound_ anew from the robot's value.
   void solve() const;
   /// The focused search's lower bound on the way from box cell (x, y) to the focus cell.
-  double heuristic(std::int32_t x, std::int32_t y) const {
-    const double dx = std::abs(x - fx_), dy = std::abs(y - fy_);
-    return (std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy)) * focus_scale_;
-  }
+  double heuristic(std::int32_t x, std::int32_t y) const;
   /// A value read: the box cell k's, with every value computed first when k has none for want
   /// of the focus only.
   double read(std::size_t k) const {
