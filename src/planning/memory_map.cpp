@@ -886,7 +886,7 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
         heap.push_back({key_of(lowered, nx, ny), nk});
         std::push_heap(heap.begin(), heap.end(), std::greater<>{});
       });
-      if (find_bound && k == focus_k) {
+      if (focused && find_bound && k == focus_k) {
         bound_ = value_[k] + focus_;
         find_bound = false;
       }
@@ -956,7 +956,7 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
         buckets[static_cast<std::size_t>(b & mask)].push({lowered, nk});
         ++live;
       });
-      focus_taken = focus_taken || (find_bound && k == focus_k);
+      focus_taken = focus_taken || (focused && find_bound && k == focus_k);
     }
     live -= bucket.n;
     bucket.n = 0;
