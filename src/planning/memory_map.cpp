@@ -118,12 +118,22 @@ void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std
       if (it == tiles_.end() && shared == nullptr) continue;
       const std::int32_t ya = std::max(y0, ty * kTile), yb = std::min(y0 + h, (ty + 1) * kTile);
       const std::int32_t xa = std::max(x0, tx * kTile), xb = std::min(x0 + w, (tx + 1) * kTile);
+      // A row of the tile's part at a time, as bytes: a copy, or an OR with the layer's.
+      const auto n = static_cast<std::size_t>(xb - xa);
       for (std::int32_t y = ya; y < yb; ++y) {
-        for (std::int32_t x = xa; x < xb; ++x) {
-          const auto k = static_cast<std::size_t>((y % kTile) * kTile + x % kTile);
-          std::uint8_t f = it == tiles_.end() ? 0 : it->second[k];
-          if (shared != nullptr) f = static_cast<std::uint8_t>(f | (shared->cells[k] & overlay_mask_));
-          out[static_cast<std::size_t>((y - y0) * w + (x - x0))] = f;
+        const auto k = static_cast<std::size_t>((y % kTile) * kTile + xa % kTile);
+        std::uint8_t* to = out.data() + static_cast<std::size_t>((y - y0) * w + (xa - x0));
+        const std::uint8_t* own = it == tiles_.end() ? nullptr : it->second.data() + k;
+        if (shared == nullptr) {
+          std::memcpy(to, own, n);
+          continue;
+        }
+        const std::uint8_t* layer = shared->cells.data() + k;
+        const std::uint8_t mask = overlay_mask_;
+        if (own == nullptr) {
+          for (std::size_t j = 0; j < n; ++j) to[j] = static_cast<std::uint8_t>(layer[j] & mask);
+        } else {
+          for (std::size_t j = 0; j < n; ++j) to[j] = static_cast<std::uint8_t>(own[j] | (layer[j] & mask));
         }
       }
     }
@@ -357,21 +367,50 @@ void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
   const auto [x0, y0] = cell_of(p - Vec2{range, range});
   const auto [x1, y1] = cell_of(p + Vec2{range, range});
   const double range2 = range * range;
-  // Most of the view was seen before: a cell already seen is told by its tile, looked up once
-  // per tile of a row, not once per cell. add() marks the rest, in the same order as before.
+  auto in_view = [&](std::int32_t ix, std::int32_t iy) { return distance2(center(ix, iy), p) <= range2; };
+  const std::int32_t px = std::clamp(cell_of(p).first, x0, x1);
   for (std::int32_t iy = y0; iy <= y1; ++iy) {
-    std::int32_t tile_x = -1;
-    const Tile* tile = nullptr;
-    for (std::int32_t ix = x0; ix <= x1; ++ix) {
-      if (distance2(center(ix, iy), p) > range2) continue;
-      if (ix / kTile != tile_x) {
-        tile_x = ix / kTile;
-        const auto it = tiles_.find(tile_key(tile_x, iy / kTile));
-        tile = it == tiles_.end() ? nullptr : &it->second;
+    // A row's cells in view are one run: a centre's x grows with ix, and the test is monotonic in
+    // |dx| under rounding, so it holds from the nearest cell out to each end of the run. The
+    // nearest is p's column or one beside it (clamped to the box); the ends are found from an
+    // estimate, then by the test itself, so the run is the per-cell test's to the bit.
+    std::int32_t seed = px;
+    if (!in_view(seed, iy)) {
+      if (seed > x0 && in_view(seed - 1, iy)) --seed;
+      else if (seed < x1 && in_view(seed + 1, iy)) ++seed;
+      else continue;  // the nearest cell of the row is out of view: all are
+    }
+    const double dy = center(seed, iy).y - p.y;
+    const double half = std::sqrt(std::max(0.0, range2 - dy * dy));
+    std::int32_t xa = std::clamp(cell_of(Vec2{p.x - half, p.y}).first, x0, seed);
+    std::int32_t xb = std::clamp(cell_of(Vec2{p.x + half, p.y}).first, seed, x1);
+    if (in_view(xa, iy)) {
+      while (xa > x0 && in_view(xa - 1, iy)) --xa;
+    } else {
+      while (!in_view(xa, iy)) ++xa;  // stops at seed at the latest
+    }
+    if (in_view(xb, iy)) {
+      while (xb < x1 && in_view(xb + 1, iy)) ++xb;
+    } else {
+      while (!in_view(xb, iy)) --xb;
+    }
+    // Most of the view was seen before: a tile's part of the run is looked up once and read as
+    // bytes; add() marks the cells not seen, in the same order as cell by cell.
+    for (std::int32_t tx = xa / kTile; tx <= xb / kTile; ++tx) {
+      const std::int32_t a = std::max(xa, tx * kTile), b = std::min(xb, tx * kTile + kTile - 1);
+      const auto it = tiles_.find(tile_key(tx, iy / kTile));
+      if (it != tiles_.end()) {
+        const std::uint8_t* row = it->second.data() + static_cast<std::size_t>((iy % kTile) * kTile);
+        const std::int32_t first = a - tx * kTile, last = b - tx * kTile;
+        bool all_seen = true;
+        for (std::int32_t j = first; j <= last; ++j) all_seen &= (row[j] & kMapSeen) != 0;
+        if (all_seen) continue;
+        for (std::int32_t j = first; j <= last; ++j) {
+          if (!(row[j] & kMapSeen)) add(tx * kTile + j, iy, kMapSeen, fresh);
+        }
+      } else {
+        for (std::int32_t ix = a; ix <= b; ++ix) add(ix, iy, kMapSeen, fresh);
       }
-      if (tile != nullptr && ((*tile)[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)] & kMapSeen)) continue;
-      add(ix, iy, kMapSeen, fresh);
-      tile_x = -1;  // add() may have made the tile
     }
   }
 }

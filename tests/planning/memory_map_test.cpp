@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "forage/planning/rng.hpp"
 
@@ -275,6 +277,89 @@ TEST(MemoryMap, ClearLineFindsCellOfsCellsOnCellEdges) {
   }
   EXPECT_GT(clear, lines / 4);  // both answers are exercised
   EXPECT_LT(clear, lines);
+}
+
+TEST(MemoryMap, SeeMarksTheCellsWhoseCentreIsInRange) {
+  // Against the rule it implements, cell by cell: every cell of the arena whose centre lies
+  // within the range of p is seen, and those not seen before are reported in row order. Views
+  // at resolutions no double holds, from points on cells' edges and beyond the arena, over
+  // ground partly seen before (in tiles made and not).
+  std::mt19937_64 rng(17);
+  std::size_t reported = 0, skipped = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double res = std::array{0.1, 0.25, 0.3, 0.7}[k % 4];
+    const Aabb bounds{{-13.7, 2.1}, {26.3, 44.1}};
+    MemoryMap map(bounds, res);
+    for (int m = 0; m < 200; ++m) {
+      const auto ix = static_cast<std::int32_t>(rng() % static_cast<std::uint64_t>(map.width()));
+      const auto iy = static_cast<std::int32_t>(rng() % static_cast<std::uint64_t>(map.height()));
+      map.add(ix, iy, m % 3 == 0 ? kMapSolid : kMapSeen);
+    }
+    if (k % 3 == 0) map.see({6.3, 23.1}, 6.0, nullptr);
+    auto coordinate = [&](double lo, double hi) {
+      const double u = lo + (hi - lo) * static_cast<double>(rng() % 10000) * 1e-4;
+      return k % 5 == 1 ? lo + std::round((u - lo) / res) * res : u;  // on an edge
+    };
+    const Vec2 p{coordinate(-20.0, 32.0), coordinate(-4.0, 50.0)};
+    const double range = std::array{0.05, 0.5, 3.0, 9.0, 17.3}[static_cast<std::size_t>(k) % 5];
+    std::vector<MapCell> want;
+    std::vector<std::uint8_t> before;
+    for (std::int32_t iy = 0; iy < map.height(); ++iy) {
+      for (std::int32_t ix = 0; ix < map.width(); ++ix) {
+        const std::uint8_t f = map.flags(ix, iy);
+        before.push_back(f);
+        if (distance2(map.center(ix, iy), p) <= range * range && !(f & kMapSeen)) {
+          want.push_back({.ix = ix, .iy = iy, .flags = static_cast<std::uint8_t>(f | kMapSeen)});
+        }
+      }
+    }
+    std::vector<MapCell> fresh;
+    map.see(p, range, &fresh);
+    ASSERT_EQ(fresh.size(), want.size()) << k;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      ASSERT_EQ(std::tie(fresh[i].ix, fresh[i].iy, fresh[i].flags), std::tie(want[i].ix, want[i].iy, want[i].flags)) << k;
+    }
+    std::size_t cell = 0;
+    for (std::int32_t iy = 0; iy < map.height(); ++iy) {
+      for (std::int32_t ix = 0; ix < map.width(); ++ix, ++cell) {
+        const bool in_view = distance2(map.center(ix, iy), p) <= range * range;
+        ASSERT_EQ(map.flags(ix, iy), in_view ? before[cell] | kMapSeen : before[cell]) << k;
+        skipped += in_view && (before[cell] & kMapSeen) ? 1 : 0;
+      }
+    }
+    reported += fresh.size();
+  }
+  EXPECT_GT(reported, 10000U);  // cells newly seen and cells seen before are both exercised
+  EXPECT_GT(skipped, 1000U);
+}
+
+TEST(MemoryMap, CopyFlagsReadsEachCellAsFlagsDoes) {
+  // Boxes across tiles of the map's own, of the swarm's layer, of both and of neither, with
+  // the layer read through a mask.
+  const Aabb bounds{{0.0, 0.0}, {50.0, 40.0}};
+  MemoryMap map(bounds, 0.25);
+  MapLayer layer;
+  std::mt19937_64 rng(23);
+  for (int k = 0; k < 3000; ++k) {
+    const auto ix = static_cast<std::int32_t>(rng() % 130), iy = static_cast<std::int32_t>(rng() % 160);
+    const auto f = static_cast<std::uint8_t>(1u << (rng() % 5));
+    if (k % 2 == 0) map.add(ix, iy, f);
+    else layer.add({.ix = ix + 60, .iy = iy, .flags = f});
+  }
+  map.set_overlay(&layer, static_cast<std::uint8_t>(~kMapClosed));
+  std::vector<std::uint8_t> out;
+  for (int k = 0; k < 200; ++k) {
+    const auto x0 = static_cast<std::int32_t>(rng() % 200), y0 = static_cast<std::int32_t>(rng() % 160);
+    const auto w = static_cast<std::int32_t>(1 + rng() % static_cast<std::uint64_t>(200 - x0));
+    const auto h = static_cast<std::int32_t>(1 + rng() % static_cast<std::uint64_t>(160 - y0));
+    map.copy_flags(x0, y0, w, h, out);
+    ASSERT_EQ(out.size(), static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    for (std::int32_t y = 0; y < h; ++y) {
+      for (std::int32_t x = 0; x < w; ++x) {
+        ASSERT_EQ(out[static_cast<std::size_t>(y * w + x)], map.flags(x0 + x, y0 + y)) << k << " " << x << " " << y;
+      }
+    }
+  }
 }
 
 TEST(MemoryMap, ClearLineSeesOnlyUnflaggedCells) {

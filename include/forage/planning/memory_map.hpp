@@ -80,8 +80,8 @@ class MemoryMap {
   /// Every cell with a flag, sorted by (iy, ix): the order does not depend on the hash table.
   std::vector<MapCell> cells() const;
 
-  /// The flags of the w x h cells from (x0, y0), row by row, into out (cells beyond the arena
-  /// hold solid).
+  /// The flags of the w x h cells from (x0, y0), row by row, into out: flags() of each, for a
+  /// box within the arena.
   void copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h, std::vector<std::uint8_t>& out) const;
 
   /// A coarse view of the map: the OR of the flags of each block of 2^block_log2 x 2^block_log2
