@@ -52,25 +52,33 @@ std::uint8_t MemoryMap::flags(std::int32_t ix, std::int32_t iy) const {
   const std::uint8_t shared = overlay_ ? static_cast<std::uint8_t>(overlay_->flags(ix, iy) & overlay_mask_) : 0;
   const auto it = tiles_.find(tile_key(ix / kTile, iy / kTile));
   if (it == tiles_.end()) return shared;
-  return shared | it->second[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+  return shared | it->second.cells[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+}
+
+bool MemoryMap::tile_changed(std::int32_t tx, std::int32_t ty, std::uint64_t own, std::uint64_t layer) const {
+  const auto it = tiles_.find(tile_key(tx, ty));
+  if (it != tiles_.end() && it->second.stamp > own) return true;
+  const MapLayer::Tile* shared = overlay_ ? overlay_->tile(tx, ty) : nullptr;
+  return shared != nullptr && std::max(shared->blocking_stamp, shared->seen_stamp) > layer;
 }
 
 void MemoryMap::forget_beyond(std::int32_t ix, std::int32_t iy, std::int32_t reach) {
-  std::erase_if(tiles_, [&](const auto& entry) {
+  const std::size_t forgotten = std::erase_if(tiles_, [&](const auto& entry) {
     const auto [tx, ty] = tile_of(entry.first);
     const std::int32_t dx = std::max({0, tx * kTile - ix, ix - (tx * kTile + kTile - 1)});
     const std::int32_t dy = std::max({0, ty * kTile - iy, iy - (ty * kTile + kTile - 1)});
     return dx > reach || dy > reach;
   });
+  if (forgotten > 0) wide_stamp_ = ++stamp_;
 }
 
 bool MemoryMap::add(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::vector<MapCell>* fresh) {
   if (!inside(ix, iy) || flags == 0) return false;
   Tile& tile = tiles_[tile_key(ix / kTile, iy / kTile)];
-  if (tile.empty()) tile.assign(kTile * kTile, 0);
-  std::uint8_t& cell = tile[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
+  std::uint8_t& cell = tile.cells[static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile)];
   if ((cell | flags) == cell) return false;
   cell |= flags;
+  tile.stamp = ++stamp_;
   min_x_ = std::min(min_x_, ix);
   min_y_ = std::min(min_y_, iy);
   max_x_ = std::max(max_x_, ix);
@@ -89,7 +97,12 @@ std::size_t MemoryMap::memory_bytes() const {
 
 void MemoryMap::clear_closed() {
   for (auto& [key, tile] : tiles_) {
-    for (std::uint8_t& c : tile) c &= static_cast<std::uint8_t>(~kMapClosed);
+    std::uint8_t had = 0;
+    for (std::uint8_t& c : tile.cells) {
+      had |= c;
+      c &= static_cast<std::uint8_t>(~kMapClosed);
+    }
+    if (had & kMapClosed) tile.stamp = ++stamp_;
   }
 }
 
@@ -98,7 +111,7 @@ std::vector<MapCell> MemoryMap::cells() const {
   for (const auto& [key, tile] : tiles_) {
     const auto [tx, ty] = tile_of(key);
     for (std::int32_t k = 0; k < kTile * kTile; ++k) {
-      const std::uint8_t f = tile[static_cast<std::size_t>(k)];
+      const std::uint8_t f = tile.cells[static_cast<std::size_t>(k)];
       if (f != 0) out.push_back({.ix = tx * kTile + k % kTile, .iy = ty * kTile + k / kTile, .flags = f});
     }
   }
@@ -108,29 +121,33 @@ std::vector<MapCell> MemoryMap::cells() const {
 
 void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h,
                            std::vector<std::uint8_t>& out) const {
-  out.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  out.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  copy_flags(x0, y0, w, h, out.data(), static_cast<std::size_t>(w));
+}
+
+void MemoryMap::copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h, std::uint8_t* out,
+                           std::size_t stride) const {
   static_assert(MapLayer::kTile == kTile);
-  // Tile by tile: one hash lookup per tile, not per cell.
+  // Tile by tile: one hash lookup per tile, not per cell; a row of the tile's part at a time,
+  // as bytes: zeros, a copy, or an OR with the layer's.
   for (std::int32_t ty = y0 / kTile; ty <= (y0 + h - 1) / kTile; ++ty) {
     for (std::int32_t tx = x0 / kTile; tx <= (x0 + w - 1) / kTile; ++tx) {
       const auto it = tiles_.find(tile_key(tx, ty));
+      const std::uint8_t* own_tile = it == tiles_.end() ? nullptr : it->second.cells.data();
       const MapLayer::Tile* shared = overlay_ ? overlay_->tile(tx, ty) : nullptr;
-      if (it == tiles_.end() && shared == nullptr) continue;
       const std::int32_t ya = std::max(y0, ty * kTile), yb = std::min(y0 + h, (ty + 1) * kTile);
       const std::int32_t xa = std::max(x0, tx * kTile), xb = std::min(x0 + w, (tx + 1) * kTile);
-      // A row of the tile's part at a time, as bytes: a copy, or an OR with the layer's.
       const auto n = static_cast<std::size_t>(xb - xa);
+      const std::uint8_t mask = overlay_mask_;
       for (std::int32_t y = ya; y < yb; ++y) {
         const auto k = static_cast<std::size_t>((y % kTile) * kTile + xa % kTile);
-        std::uint8_t* to = out.data() + static_cast<std::size_t>((y - y0) * w + (xa - x0));
-        const std::uint8_t* own = it == tiles_.end() ? nullptr : it->second.data() + k;
-        if (shared == nullptr) {
-          std::memcpy(to, own, n);
-          continue;
-        }
-        const std::uint8_t* layer = shared->cells.data() + k;
-        const std::uint8_t mask = overlay_mask_;
-        if (own == nullptr) {
+        std::uint8_t* to = out + static_cast<std::size_t>(y - y0) * stride + static_cast<std::size_t>(xa - x0);
+        const std::uint8_t* own = own_tile == nullptr ? nullptr : own_tile + k;
+        const std::uint8_t* layer = shared == nullptr ? nullptr : shared->cells.data() + k;
+        if (layer == nullptr) {
+          if (own == nullptr) std::memset(to, 0, n);
+          else std::memcpy(to, own, n);
+        } else if (own == nullptr) {
           for (std::size_t j = 0; j < n; ++j) to[j] = static_cast<std::uint8_t>(layer[j] & mask);
         } else {
           for (std::size_t j = 0; j < n; ++j) to[j] = static_cast<std::uint8_t>(own[j] | (layer[j] & mask));
@@ -159,7 +176,7 @@ void MemoryMap::block_flags(std::int32_t bx0, std::int32_t by0, std::int32_t bw,
         std::uint64_t any = 0;
         for (std::int32_t r = 0; r < 8; ++r) {
           std::uint64_t row;
-          std::memcpy(&row, tile.data() + (sy * 8 + r) * kTile + sx * 8, sizeof row);
+          std::memcpy(&row, tile.cells.data() + (sy * 8 + r) * kTile + sx * 8, sizeof row);
           any |= row;
         }
         any |= any >> 32;
@@ -236,7 +253,7 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
       cached_key = key;
     }
     const auto c = static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile);
-    if (cached != nullptr && ((*cached)[c] & forbidden)) return false;
+    if (cached != nullptr && (cached->cells[c] & forbidden)) return false;
     if (cached_shared != nullptr && (cached_shared->cells[c] & shared_forbidden)) return false;
   }
   return true;
@@ -251,12 +268,14 @@ bool MemoryMap::assign_obstacle_flags(std::int32_t ix, std::int32_t iy, std::uin
   const std::int64_t key = tile_key(ix / kTile, iy / kTile);
   const auto k = static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile);
   const auto it = tiles_.find(key);
-  const std::uint8_t had = it == tiles_.end() ? 0 : it->second[k];
+  const std::uint8_t had = it == tiles_.end() ? 0 : it->second.cells[k];
   const auto want = static_cast<std::uint8_t>((had & ~kObstacle) | (flags & kObstacle));
   if (want == had) return false;
   // add() makes the tile and grows the box of flagged cells; a cell that only loses flags had a tile.
   if (want & ~had) add(ix, iy, static_cast<std::uint8_t>(want & ~had));
-  tiles_.at(key)[k] = want;
+  Tile& tile = tiles_.at(key);
+  tile.cells[k] = want;
+  tile.stamp = ++stamp_;
   if (fresh != nullptr) fresh->push_back({.ix = ix, .iy = iy, .flags = want});
   return true;
 }
@@ -400,7 +419,7 @@ void MemoryMap::see(Vec2 p, double range, std::vector<MapCell>* fresh) {
       const std::int32_t a = std::max(xa, tx * kTile), b = std::min(xb, tx * kTile + kTile - 1);
       const auto it = tiles_.find(tile_key(tx, iy / kTile));
       if (it != tiles_.end()) {
-        const std::uint8_t* row = it->second.data() + static_cast<std::size_t>((iy % kTile) * kTile);
+        const std::uint8_t* row = it->second.cells.data() + static_cast<std::size_t>((iy % kTile) * kTile);
         const std::int32_t first = a - tx * kTile, last = b - tx * kTile;
         bool all_seen = true;
         for (std::int32_t j = first; j <= last; ++j) all_seen &= (row[j] & kMapSeen) != 0;
@@ -533,6 +552,7 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   for (std::vector<double>& e : rim_extra_) e.clear();
   if (walls_beyond) coarse_sources(map);
   load_flags(map, vos, flags_);
+  note_read(map, vos);
   // The focus's heuristic counts each cell of octile distance at the least any cell may cost
   // under the rule, whatever the map: the map may change before update(), and a cell that
   // became cheaper than the heuristic counts would break the bound's soundness.
@@ -713,16 +733,111 @@ void GoalField::coarse_sources(const MemoryMap& map) {
 
 void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos,
                            std::vector<std::uint8_t>& out) const {
-  map.copy_flags(x0_, y0_, w_, h_, out);
+  out.resize(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_));
+  load_flags(map, vos, out, x0_, y0_, x0_ + w_, y0_ + h_);
+}
+
+void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& out,
+                           std::int32_t xa, std::int32_t ya, std::int32_t xb, std::int32_t yb) const {
+  const auto stride = static_cast<std::size_t>(w_);
+  map.copy_flags(xa, ya, xb - xa, yb - ya, out.data() + static_cast<std::size_t>(ya - y0_) * stride + (xa - x0_), stride);
   if (rule_ == FieldRule::Solid) return;
   const double res = map.resolution();
   for (const VirtualObstacle& v : vos) {
     const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
     const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
-    for (std::int32_t y = std::max(ay, y0_); y <= std::min(by, y0_ + h_ - 1); ++y) {
-      for (std::int32_t x = std::max(ax, x0_); x <= std::min(bx, x0_ + w_ - 1); ++x) {
+    for (std::int32_t y = std::max(ay, ya); y <= std::min(by, yb - 1); ++y) {
+      for (std::int32_t x = std::max(ax, xa); x <= std::min(bx, xb - 1); ++x) {
         if (distance(map.center(x, y), v.center) > v.radius + 0.5 * res) continue;
-        out[static_cast<std::size_t>((y - y0_) * w_ + (x - x0_))] |= kInVirtualObstacle;
+        out[static_cast<std::size_t>(y - y0_) * stride + static_cast<std::size_t>(x - x0_)] |= kInVirtualObstacle;
+      }
+    }
+  }
+}
+
+void GoalField::note_read(const MemoryMap& map, std::span<const VirtualObstacle> vos) {
+  read_stamp_ = map.stamp();
+  read_layer_stamp_ = map.layer_stamp();
+  read_vos_.assign(vos.begin(), vos.end());
+}
+
+void GoalField::changed_cells(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& fresh,
+                              std::vector<std::uint32_t>& changed) const {
+  changed.clear();
+  const std::size_t cells = value_.size();
+  // Cells changed where something was forgotten or the layer replaced: every one is read.
+  if (map.wide_stamp() > read_stamp_) {
+    load_flags(map, vos, fresh);
+    // Eight cells at a time past the equal ones (most of them); the changed in increasing order.
+    for (std::size_t from = 0; from < cells; from += 8) {
+      const std::size_t to = std::min(from + 8, cells);
+      if (to - from == 8 && std::memcmp(fresh.data() + from, flags_.data() + from, 8) == 0) continue;
+      for (std::size_t k = from; k < to; ++k) {
+        if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
+      }
+    }
+    return;
+  }
+  // Otherwise only the tiles whose stamps moved, and those a virtual obstacle added or gone
+  // touches.
+  constexpr std::int32_t kTile = MapLayer::kTile;
+  const std::int32_t tx0 = x0_ / kTile, ty0 = y0_ / kTile;
+  const std::int32_t ntx = (x0_ + w_ - 1) / kTile - tx0 + 1, nty = (y0_ + h_ - 1) / kTile - ty0 + 1;
+  thread_local std::vector<std::uint8_t> dirty;
+  dirty.assign(static_cast<std::size_t>(ntx) * static_cast<std::size_t>(nty), 0);
+  bool any = false;
+  for (std::int32_t j = 0; j < nty; ++j) {
+    for (std::int32_t i = 0; i < ntx; ++i) {
+      const bool d = map.tile_changed(tx0 + i, ty0 + j, read_stamp_, read_layer_stamp_);
+      dirty[static_cast<std::size_t>(j * ntx + i)] = d ? 1 : 0;
+      any = any || d;
+    }
+  }
+  auto same = [](const VirtualObstacle& a, const VirtualObstacle& b) { return a.center == b.center && a.radius == b.radius; };
+  if (rule_ != FieldRule::Solid && !std::equal(vos.begin(), vos.end(), read_vos_.begin(), read_vos_.end(), same)) {
+    for (const std::span<const VirtualObstacle> list : {vos, std::span<const VirtualObstacle>(read_vos_)}) {
+      for (const VirtualObstacle& v : list) {
+        // The cells load_flags() may mark for it, by tile, within the box.
+        const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
+        const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+        const std::int32_t ia = std::max(ax / kTile - tx0, 0), ib = std::min(bx / kTile - tx0, ntx - 1);
+        const std::int32_t ja = std::max(ay / kTile - ty0, 0), jb = std::min(by / kTile - ty0, nty - 1);
+        for (std::int32_t j = ja; j <= jb; ++j) {
+          for (std::int32_t i = ia; i <= ib; ++i) {
+            dirty[static_cast<std::size_t>(j * ntx + i)] = 1;
+            any = true;
+          }
+        }
+      }
+    }
+  }
+  if (!any) return;
+  fresh.resize(cells);
+  // The part of tile (i, j) within the box.
+  auto part = [&](std::int32_t i, std::int32_t j, std::int32_t& xa, std::int32_t& ya, std::int32_t& xb, std::int32_t& yb) {
+    xa = std::max(x0_, (tx0 + i) * kTile);
+    ya = std::max(y0_, (ty0 + j) * kTile);
+    xb = std::min(x0_ + w_, (tx0 + i + 1) * kTile);
+    yb = std::min(y0_ + h_, (ty0 + j + 1) * kTile);
+  };
+  for (std::int32_t j = 0; j < nty; ++j) {
+    for (std::int32_t i = 0; i < ntx; ++i) {
+      if (!dirty[static_cast<std::size_t>(j * ntx + i)]) continue;
+      std::int32_t xa = 0, ya = 0, xb = 0, yb = 0;
+      part(i, j, xa, ya, xb, yb);
+      load_flags(map, vos, fresh, xa, ya, xb, yb);
+    }
+  }
+  // Row by row across the tiles read, so that the changed come in increasing order as above.
+  for (std::int32_t y = y0_; y < y0_ + h_; ++y) {
+    const std::int32_t j = y / kTile - ty0;
+    for (std::int32_t i = 0; i < ntx; ++i) {
+      if (!dirty[static_cast<std::size_t>(j * ntx + i)]) continue;
+      std::int32_t xa = 0, ya = 0, xb = 0, yb = 0;
+      part(i, j, xa, ya, xb, yb);
+      const std::size_t row = static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(w_);
+      for (auto k = row + static_cast<std::size_t>(xa - x0_); k < row + static_cast<std::size_t>(xb - x0_); ++k) {
+        if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
       }
     }
   }
@@ -1059,27 +1174,20 @@ double GoalField::best_from_neighbours(std::int32_t x, std::int32_t y) const {
 bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::size_t max_changes) {
   if (map_ == nullptr || &map != map_ || w_ == 0) return false;
   thread_local std::vector<std::uint8_t> fresh;
-  load_flags(map, vos, fresh);
   thread_local std::vector<std::uint32_t> changed;
-  changed.clear();
-  // Eight cells at a time past the equal ones (most of them); the changed in increasing order.
-  for (std::size_t from = 0; from < fresh.size(); from += 8) {
-    const std::size_t to = std::min(from + 8, fresh.size());
-    if (to - from == 8 && std::memcmp(fresh.data() + from, flags_.data() + from, 8) == 0) continue;
-    for (std::size_t k = from; k < to; ++k) {
-      if (fresh[k] != flags_[k]) changed.push_back(static_cast<std::uint32_t>(k));
-    }
-  }
+  changed_cells(map, vos, fresh, changed);
   if (changed.size() > max_changes) return false;
+  note_read(map, vos);
   if (changed.empty()) return true;
   // Dynamic Dijkstra (Ramalingam and Reps 1996, as LPA* and D* Lite repair a field): the cells
   // whose value no neighbour supports any more under the new costs lose it, with everything
   // that hung on them; they, and the cells whose cost fell, are then settled again from their
   // neighbours. The result is the field compute() would give on the new map.
   thread_local std::vector<std::uint32_t> check;
+  // lost is all zeros between repairs, so a repair clears only the cells it marked, not the box.
   thread_local std::vector<std::uint8_t> lost;
   check.clear();
-  lost.assign(fresh.size(), 0);
+  if (lost.size() < value_.size()) lost.resize(value_.size(), 0);
   thread_local std::vector<std::uint32_t> cheaper;
   cheaper.clear();
   for (std::uint32_t k : changed) {
@@ -1122,6 +1230,7 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     // share of the box, Dijkstra over the whole box anew costs less, for the same values (the
     // field is the one solution of its equations, whatever the order it is found in).
     if (lost_cells.size() > value_.size() / kLossForNewField) {
+      for (std::uint32_t j : lost_cells) lost[j] = 0;
       solve();
       return true;
     }
@@ -1129,7 +1238,10 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
       if (!lost[nk] && std::isfinite(value_[nk])) check.push_back(nk);
     });
   }
-  for (std::uint32_t k : lost_cells) value_[k] = kInfinity;
+  for (std::uint32_t k : lost_cells) {
+    value_[k] = kInfinity;
+    lost[k] = 0;
+  }
   thread_local std::vector<Item> settled;
   settled.clear();
   auto settle = [&](std::uint32_t k) {

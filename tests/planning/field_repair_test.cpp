@@ -20,15 +20,19 @@ namespace {
 constexpr std::uint8_t kFlagChoices[] = {kMapRoomy, kMapRoomy | kMapTight, kMapRoomy | kMapTight | kMapSolid, kMapClosed,
                                          kMapSeen};
 
-void scatter(MemoryMap& map, std::mt19937_64& rng, int cells, Vec2 centre, double spread) {
+/// Small blobs of flags round centre, so that ways close and open as they do round sensed
+/// obstacles: into the map's own cells, or into the swarm's layer when one is given.
+void scatter(MemoryMap& map, std::mt19937_64& rng, int cells, Vec2 centre, double spread, MapLayer* layer = nullptr) {
   std::uniform_real_distribution<double> u(-spread, spread);
   std::uniform_int_distribution<int> pick(0, 4);
   for (int k = 0; k < cells; ++k) {
     const auto [ix, iy] = map.cell_of(centre + Vec2{u(rng), u(rng)});
-    // Small blobs, so that ways close and open as they do round sensed obstacles.
     const std::uint8_t f = kFlagChoices[pick(rng)];
     for (int dy = 0; dy < 3; ++dy) {
-      for (int dx = 0; dx < 3; ++dx) map.add(ix + dx, iy + dy, f);
+      for (int dx = 0; dx < 3; ++dx) {
+        if (layer != nullptr) layer->add({.ix = ix + dx, .iy = iy + dy, .flags = f});
+        else map.add(ix + dx, iy + dy, f);
+      }
     }
   }
 }
@@ -47,9 +51,11 @@ void expect_same_field(const GoalField& a, const GoalField& b, const MemoryMap& 
 }
 
 /// Twelve maps, each changed round the robot five times (dearer, blocked and cheaper ground each
-/// time; a virtual obstacle in round 1; closed ways opened again in round 2; in round 4 a wall
-/// round the robot with one gap, which most values hung on, so that update() solves the box
-/// anew rather than repair it). After each, the field repaired with update() (focused on the
+/// time, in the map's own cells and in the swarm's layer it reads; a virtual obstacle in round 1;
+/// closed ways opened again, and the layer read without its closed ways, in round 2; in round 3
+/// only the virtual obstacle gone and another placed; in round 4 the ground far off forgotten,
+/// and a wall round the robot with one gap, which most values hung on, so that update() solves
+/// the box anew rather than repair it). After each, the field repaired with update() (focused on the
 /// robot when focus is finite) must read as one of the whole box computed anew on the new map.
 /// Returns in how many of the 60 rounds the repaired field left cells without a value.
 int repairs_read_as_fields_computed_anew(double focus) {
@@ -60,15 +66,28 @@ int repairs_read_as_fields_computed_anew(double focus) {
     const Vec2 robot{50.0, 50.0};
     // A far goal (the box's sides cut off are sources) and one inside the box.
     const Vec2 goal = seed % 2 == 0 ? Vec2{95.0, 80.0} : Vec2{56.0, 47.0};
+    MapLayer layer;
+    map.set_overlay(&layer, 0xff);
     scatter(map, rng, 60, robot, 12.0);
+    scatter(map, rng, 30, robot, 12.0, &layer);
+    scatter(map, rng, 20, robot + Vec2{30.0, 25.0}, 5.0);  // beyond the reach forgotten in round 4
     std::vector<VirtualObstacle> vos;
     GoalField repaired;
     repaired.compute(map, goal, robot, vos, FieldRule::Plan, 3.0, 4.0, 16.0, 10.0, 2.0, false, focus);
     for (int round = 0; round < 5; ++round) {
-      scatter(map, rng, 15, robot, 12.0);
+      if (round != 3) {
+        scatter(map, rng, 15, robot, 12.0);
+        scatter(map, rng, 8, robot, 12.0, &layer);
+      }
       if (round == 1) vos.push_back({.center = robot + Vec2{3.0, 1.0}, .radius = 2.0});
-      if (round == 2) map.clear_closed();
+      if (round == 2) {
+        map.clear_closed();
+        map.set_overlay(&layer, static_cast<std::uint8_t>(~kMapClosed));
+      }
+      if (round == 3) vos = {{.center = robot + Vec2{-2.0, -3.0}, .radius = 1.5}};
       if (round == 4) {
+        const auto [rx, ry] = map.cell_of(robot);
+        map.forget_beyond(rx, ry, 80);
         for (int k = 0; k < 400; ++k) {
           const auto [ix, iy] = map.cell_of(robot + from_angle(k * 0.0157) * 4.0);
           if (k > 20) map.add(ix, iy, kMapRoomy | kMapTight | kMapSolid);

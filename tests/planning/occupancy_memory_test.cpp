@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "forage/planning/memory_map.hpp"
+#include "forage/sensing/map_layer.hpp"
 
 namespace forage {
 namespace {
@@ -78,6 +79,54 @@ TEST(OccupancyMemory, UnlearnsAnObstacleThatHasGone) {
   for (int k = 0; k < 60 && (map.flags(wx, wy) & kMapSolid); ++k) map.integrate_scan(open.obs, 0.75, 0.0, nullptr);
   EXPECT_EQ(map.flags(wx, wy) & (kMapSolid | kMapTight | kMapRoomy), 0);
   EXPECT_LT(map.log_odds(wx, wy), MemoryMap::kLogOddsOccupied);
+}
+
+TEST(MapStamps, EveryChangeMovesItsTilesStampOrTheWideOne) {
+  // What GoalField::update() relies on to read only the tiles changed since it last read: after
+  // each change to the map (cells added, seen, scanned in and unlearnt, closed ways cleared,
+  // tiles forgotten, the swarm's layer grown or its mask replaced), every tile with a cell that
+  // reads otherwise tells so by tile_changed(), or wide_stamp() moved.
+  MemoryMap map({{-10, -10}, {10, 10}}, 0.25);
+  MapLayer layer;
+  map.set_overlay(&layer, 0xff);
+  ScanFixture wall({0, 0}, 720, wall_at_3);
+  ScanFixture open({0, 0}, 720, [](double a) { return 8.0 / std::max(std::cos(a), 1e-9) <= 10.0 ? 8.0 / std::cos(a) : kInf; });
+  auto snapshot = [&] {
+    std::vector<std::uint8_t> out;
+    for (std::int32_t iy = 0; iy < map.height(); ++iy) {
+      for (std::int32_t ix = 0; ix < map.width(); ++ix) out.push_back(map.flags(ix, iy));
+    }
+    return out;
+  };
+  int by_tile = 0, wide = 0;
+  for (int step = 0; step < 40; ++step) {
+    const std::vector<std::uint8_t> before = snapshot();
+    const std::uint64_t own = map.stamp(), shared = map.layer_stamp(), wide_before = map.wide_stamp();
+    switch (step % 8) {
+      case 0: map.add(step, 2 * step % 80, kMapClosed); break;
+      case 1: map.integrate_scan(wall.obs, 0.75, 0.0, nullptr); break;
+      case 2: map.integrate_scan(open.obs, 0.75, 0.0, nullptr); break;  // unlearns the wall
+      case 3: map.see({static_cast<double>(step % 7) - 3.0, -4.0}, 3.0, nullptr); break;
+      case 4: layer.add({.ix = 79 - step, .iy = step, .flags = kMapSolid | kMapClosed}); break;
+      case 5: map.clear_closed(); break;
+      case 6: map.set_overlay(&layer, step % 16 == 6 ? std::uint8_t{0xff} : static_cast<std::uint8_t>(~kMapClosed)); break;
+      case 7: map.forget_beyond(step, step, 30); break;
+    }
+    const std::vector<std::uint8_t> after = snapshot();
+    const bool wide_moved = map.wide_stamp() > wide_before;
+    for (std::int32_t iy = 0; iy < map.height(); ++iy) {
+      for (std::int32_t ix = 0; ix < map.width(); ++ix) {
+        const auto k = static_cast<std::size_t>(iy * map.width() + ix);
+        if (before[k] == after[k]) continue;
+        const bool told = map.tile_changed(ix / MapLayer::kTile, iy / MapLayer::kTile, own, shared);
+        ASSERT_TRUE(told || wide_moved) << "step " << step << " cell " << ix << ", " << iy;
+        by_tile += told ? 1 : 0;
+        wide += told ? 0 : 1;
+      }
+    }
+  }
+  EXPECT_GT(by_tile, 1000);  // most changes are told by their tiles
+  EXPECT_GT(wide, 0);        // and forgetting and a new mask by the wide stamp
 }
 
 TEST(OccupancyMemory, SolidCellsAreInCollisionWithTheTrueSurface) {

@@ -83,6 +83,9 @@ class MemoryMap {
   /// The flags of the w x h cells from (x0, y0), row by row, into out: flags() of each, for a
   /// box within the arena.
   void copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h, std::vector<std::uint8_t>& out) const;
+  /// The same into rows stride bytes apart from out.
+  void copy_flags(std::int32_t x0, std::int32_t y0, std::int32_t w, std::int32_t h, std::uint8_t* out,
+                  std::size_t stride) const;
 
   /// A coarse view of the map: the OR of the flags of each block of 2^block_log2 x 2^block_log2
   /// cells (block_log2 >= 3), for the bw x bh blocks from block (bx0, by0), row by row. Cells
@@ -138,9 +141,23 @@ class MemoryMap {
   /// copy_flags() and clear_line() see own | (layer & mask). The layer must outlive its use; the
   /// map never writes it. cells() and add()'s fresh report own cells only.
   void set_overlay(const MapLayer* layer, std::uint8_t mask) {
+    if (layer != overlay_ || mask != overlay_mask_) wide_stamp_ = ++stamp_;
     overlay_ = layer;
     overlay_mask_ = mask;
   }
+
+  /// Grows with every change to the map's own cells. Each tile keeps the stamp of its last
+  /// change, so that a reader of the map (GoalField::update()) finds what changed since it last
+  /// read in a look at each tile, not at each cell (issue 14.4).
+  std::uint64_t stamp() const { return stamp_; }
+  /// The stamp of the last change that no tile's stamp records: tiles forgotten, or the swarm's
+  /// layer or its mask replaced. A reader whose stamp is older must read every cell again.
+  std::uint64_t wide_stamp() const { return wide_stamp_; }
+  /// The swarm layer's stamp (MapLayer::stamp()); 0 without one.
+  std::uint64_t layer_stamp() const { return overlay_ ? overlay_->stamp() : 0; }
+  /// False when no cell of tile (tx, ty) can read otherwise than it did when stamp() was own and
+  /// layer_stamp() was layer, but for a change wide_stamp() records.
+  bool tile_changed(std::int32_t tx, std::int32_t ty, std::uint64_t own, std::uint64_t layer) const;
   /// Forgets the tiles none of whose cells lies within reach cells (along either axis) of the
   /// cell (ix, iy): what keeps a robot's memory bounded however far it travels (issue 14.4).
   void forget_beyond(std::int32_t ix, std::int32_t iy, std::int32_t reach);
@@ -155,7 +172,10 @@ class MemoryMap {
 
  private:
   static constexpr std::int32_t kTile = 32;
-  using Tile = std::vector<std::uint8_t>;
+  struct Tile {
+    std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(kTile * kTile, 0);
+    std::uint64_t stamp = 0;  ///< stamp_ at the tile's last change
+  };
   Aabb bounds_;
   double resolution_;
   std::int32_t nx_, ny_;
@@ -174,6 +194,8 @@ class MemoryMap {
   std::unordered_set<std::uint64_t> complete_;
   const MapLayer* overlay_ = nullptr;
   std::uint8_t overlay_mask_ = 0xff;
+  std::uint64_t stamp_ = 0;
+  std::uint64_t wide_stamp_ = 0;
 };
 
 /// Which cells a field may cross.
@@ -262,7 +284,18 @@ class GoalField {
   using Item = std::pair<double, std::uint32_t>;
   /// A cell's flags, with this bit when it lies in a virtual obstacle.
   static constexpr std::uint8_t kInVirtualObstacle = 0x80;
+  /// The box's flags into out, resized to the box.
   void load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& out) const;
+  /// The same for the map cells [xa, xb) x [ya, yb) of the box only, into out as into the box.
+  void load_flags(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& out,
+                  std::int32_t xa, std::int32_t ya, std::int32_t xb, std::int32_t yb) const;
+  /// Records what flags_ was read from: the map's stamps and the virtual obstacles.
+  void note_read(const MemoryMap& map, std::span<const VirtualObstacle> vos);
+  /// The box cells whose flags differ from flags_ now, in increasing order, with their flags in
+  /// fresh (box-sized; the cells of tiles unchanged since note_read() are not read, and hold
+  /// anything there).
+  void changed_cells(const MemoryMap& map, std::span<const VirtualObstacle> vos, std::vector<std::uint8_t>& fresh,
+                     std::vector<std::uint32_t>& changed) const;
   /// Cost per metre of entering a cell with flags f; infinite where the rule forbids it.
   double cost(std::uint8_t f) const;
   bool goal_inside() const;
@@ -330,6 +363,10 @@ class GoalField {
   // first read that needs them: reading stays a const act, and gives what the box holds.
   mutable std::vector<double> value_;
   std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
+  // What flags_ was read at: the map's stamp and its layer's, and the virtual obstacles; a
+  // repair reads again only the tiles changed since (issue 14.4).
+  std::uint64_t read_stamp_ = 0, read_layer_stamp_ = 0;
+  std::vector<VirtualObstacle> read_vos_;
   // The focus: the robot's box cell at compute(), the margin [m] (infinite: none), the metres
   // per cell of octile distance of heuristic() (a hair under the least cost any cell may have,
   // so that a step never lowers value + heuristic, whatever the rounding), and the bound on
