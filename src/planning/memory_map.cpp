@@ -79,6 +79,7 @@ bool MemoryMap::add(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::v
   if ((cell | flags) == cell) return false;
   cell |= flags;
   tile.stamp = ++stamp_;
+  tile.blocks[block_of(ix, iy)] |= flags;
   min_x_ = std::min(min_x_, ix);
   min_y_ = std::min(min_y_, iy);
   max_x_ = std::max(max_x_, ix);
@@ -103,6 +104,7 @@ void MemoryMap::clear_closed() {
       c &= static_cast<std::uint8_t>(~kMapClosed);
     }
     if (had & kMapClosed) tile.stamp = ++stamp_;
+    for (std::uint8_t& b : tile.blocks) b &= static_cast<std::uint8_t>(~kMapClosed);
   }
 }
 
@@ -235,13 +237,30 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
     i = t;
     return true;
   };
-  // Samples are half a cell apart: most fall in the cell before, already found clear.
-  std::int32_t last_x = -1, last_y = -1;
-  for (int k = k0; k <= k1; ++k) {
-    std::int32_t ix = 0, iy = 0;
+  auto cell = [&](int k, std::int32_t& ix, std::int32_t& iy) {
     if (!fast_index(ux0 + k * dux, nx_, ix) || !fast_index(uy0 + k * duy, ny_, iy)) {
       std::tie(ix, iy) = cell_of(a + d * (static_cast<double>(k) / n));
     }
+  };
+  // The last sample k' <= k1 whose cell, by the sum in cell units, still lies in the 8 x 8 block
+  // (bx, by), less one for rounding: an estimate, which the caller checks.
+  auto last_in_block = [&](std::int32_t bx, std::int32_t by) {
+    auto along = [](double u0, double du, std::int32_t block) {
+      if (du == 0.0) return std::numeric_limits<double>::infinity();
+      const double edge = du > 0.0 ? 8.0 * (block + 1) : 8.0 * block;
+      return std::floor((edge - u0) / du) - 1.0;
+    };
+    const double last = std::min({along(ux0, dux, bx), along(uy0, duy, by), static_cast<double>(k1)});
+    return last >= 0.0 ? static_cast<int>(last) : -1;
+  };
+  // Samples are half a cell apart: most fall in the cell before, already found clear. A block of
+  // 8 x 8 cells whose flags (the map's, the layer's) hold no forbidden one is passed at once:
+  // each sample's cell is monotonic in k along each axis, so every sample between two whose
+  // cells lie in the block lies in it too.
+  std::int32_t last_x = -1, last_y = -1;
+  for (int k = k0; k <= k1; ++k) {
+    std::int32_t ix = 0, iy = 0;
+    cell(k, ix, iy);
     if (ix == last_x && iy == last_y) continue;
     last_x = ix;
     last_y = iy;
@@ -251,6 +270,21 @@ bool MemoryMap::clear_line(Vec2 a, Vec2 b, std::uint8_t forbidden) const {
       cached = it == tiles_.end() ? nullptr : &it->second;
       cached_shared = overlay_ ? overlay_->tile(ix / kTile, iy / kTile) : nullptr;
       cached_key = key;
+    }
+    const std::size_t block = block_of(ix, iy);
+    if ((cached == nullptr || !(cached->blocks[block] & forbidden)) &&
+        (cached_shared == nullptr || !(cached_shared->blocks[block] & shared_forbidden))) {
+      const int skip = last_in_block(ix / 8, iy / 8);
+      if (skip > k) {
+        std::int32_t jx = 0, jy = 0;
+        cell(skip, jx, jy);
+        if (jx / 8 == ix / 8 && jy / 8 == iy / 8) {
+          k = skip;
+          last_x = jx;
+          last_y = jy;
+        }
+      }
+      continue;
     }
     const auto c = static_cast<std::size_t>((iy % kTile) * kTile + ix % kTile);
     if (cached != nullptr && (cached->cells[c] & forbidden)) return false;

@@ -207,7 +207,7 @@ TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
   std::mt19937_64 rng(9);
   for (int k = 0; k < 400; ++k) {
     const auto ix = static_cast<std::int32_t>(rng() % 240), iy = static_cast<std::int32_t>(rng() % 240);
-    if (k % 2 == 0) map.add(ix, iy, k % 4 == 0 ? kMapSolid : kMapSeen);
+    if (k % 2 == 0) map.add(ix, iy, k % 4 == 0 ? kMapSolid : (k % 8 == 2 ? kMapClosed : kMapSeen));
     else layer.add({.ix = ix, .iy = iy, .flags = k % 3 == 0 ? kMapTight : kMapSeen});
   }
   map.set_overlay(&layer, 0xff);
@@ -221,6 +221,7 @@ TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
   };
   int blocked = 0;
   for (int k = 0; k < 2000; ++k) {
+    if (k == 1000) map.clear_closed();  // the cells lose a flag their blocks held
     auto point = [&] { return Vec2{static_cast<double>(rng() % 6000) * 0.01, static_cast<double>(rng() % 6000) * 0.01}; };
     // Short lines; lines along cells' edges and through their corners, where samples fall
     // on an edge (clear_line's cheaper sum must then defer to cell_of()); and any line.
@@ -232,7 +233,7 @@ TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
       a = {edge(), edge()};
       b = k % 3 == 0 ? Vec2{edge(), a.y} : (k % 3 == 1 ? Vec2{a.x, edge()} : a + Vec2{1.0, 1.0} * (edge() / 4.0));
     }
-    const std::uint8_t forbidden = kMapSolid | kMapTight;
+    const std::uint8_t forbidden = kMapSolid | kMapTight | kMapClosed;
     ASSERT_EQ(map.clear_line(a, b, forbidden), brute(a, b, forbidden)) << k;
     blocked += brute(a, b, forbidden) ? 0 : 1;
   }

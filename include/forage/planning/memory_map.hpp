@@ -175,7 +175,15 @@ class MemoryMap {
   struct Tile {
     std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(kTile * kTile, 0);
     std::uint64_t stamp = 0;  ///< stamp_ at the tile's last change
+    /// Each 8 x 8 block's flags ORed in as they were added (as MapLayer::Tile::blocks): every flag
+    /// a cell of the block holds, and maybe some it lost, so a block without a flag has no cell
+    /// with it (clear_line() passes such blocks by).
+    std::array<std::uint8_t, 16> blocks{};
   };
+  /// The index of cell (ix, iy)'s 8 x 8 block in its tile's blocks.
+  static std::size_t block_of(std::int32_t ix, std::int32_t iy) {
+    return static_cast<std::size_t>((iy % kTile) / 8 * 4 + (ix % kTile) / 8);
+  }
   Aabb bounds_;
   double resolution_;
   std::int32_t nx_, ny_;
