@@ -91,7 +91,8 @@ bool MemoryMap::add(std::int32_t ix, std::int32_t iy, std::uint8_t flags, std::v
 std::size_t MemoryMap::memory_bytes() const {
   // A node of either table: the value, the hash and the next pointer.
   constexpr std::size_t kNode = 2 * sizeof(void*);
-  return tiles_.size() * (sizeof(Tile) + sizeof(std::int64_t) + kNode + kTile * kTile) +
+  static_assert(sizeof(Tile) == 1048, "a tile's bytes set when swbfo forgets: a new size changes its ways");
+  return tiles_.size() * (sizeof(Tile) + sizeof(std::int64_t) + kNode) +
          tiles_.bucket_count() * sizeof(void*) + complete_.size() * (sizeof(std::uint64_t) + kNode) +
          complete_.bucket_count() * sizeof(void*);
 }

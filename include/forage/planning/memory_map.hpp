@@ -172,8 +172,11 @@ class MemoryMap {
 
  private:
   static constexpr std::int32_t kTile = 32;
+  // The cells in place, not behind a pointer: a lookup reads one node. swbfo forgets by the
+  // map's bytes (memory_bytes()), so a tile's size sets when it forgets: 1,048 bytes, as when the
+  // cells were a std::vector's and the tile held nothing else.
   struct Tile {
-    std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(kTile * kTile, 0);
+    std::array<std::uint8_t, kTile * kTile> cells{};
     std::uint64_t stamp = 0;  ///< stamp_ at the tile's last change
     /// Each 8 x 8 block's flags ORed in as they were added (as MapLayer::Tile::blocks): every flag
     /// a cell of the block holds, and maybe some it lost, so a block without a flag has no cell
