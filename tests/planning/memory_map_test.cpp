@@ -198,6 +198,20 @@ TEST(GoalField, ACellAtATimeTheDescentTakesTheSameWay) {
   EXPECT_FALSE(f.descent_start({50.0, 5.0}, x, y, v));  // outside the box
 }
 
+/// n cells drawn at random from the width x height cells from the origin, with the flags
+/// flag(k) gives the k-th: the even ones into the map's own cells, the odd ones into the layer's,
+/// layer_dx cells to the right.
+template <class Flag>
+void scatter_cells(MemoryMap& map, MapLayer& layer, std::mt19937_64& rng, int n, std::uint64_t width, std::uint64_t height,
+                   std::int32_t layer_dx, Flag flag) {
+  for (int k = 0; k < n; ++k) {
+    const auto ix = static_cast<std::int32_t>(rng() % width), iy = static_cast<std::int32_t>(rng() % height);
+    const std::uint8_t f = flag(k);
+    if (k % 2 == 0) map.add(ix, iy, f);
+    else layer.add({.ix = ix + layer_dx, .iy = iy, .flags = f});
+  }
+}
+
 TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
   // Against the rule it implements: no sample, half a cell apart along the segment, falls in a
   // cell with a forbidden flag (its own or the swarm's layer's).
@@ -205,11 +219,10 @@ TEST(MemoryMap, ClearLineTestsEverySampleOfTheLine) {
   MemoryMap map(bounds, 0.25);
   MapLayer layer;
   std::mt19937_64 rng(9);
-  for (int k = 0; k < 400; ++k) {
-    const auto ix = static_cast<std::int32_t>(rng() % 240), iy = static_cast<std::int32_t>(rng() % 240);
-    if (k % 2 == 0) map.add(ix, iy, k % 4 == 0 ? kMapSolid : (k % 8 == 2 ? kMapClosed : kMapSeen));
-    else layer.add({.ix = ix, .iy = iy, .flags = k % 3 == 0 ? kMapTight : kMapSeen});
-  }
+  scatter_cells(map, layer, rng, 400, 240, 240, 0, [](int k) {
+    if (k % 2 == 0) return k % 4 == 0 ? kMapSolid : (k % 8 == 2 ? kMapClosed : kMapSeen);
+    return k % 3 == 0 ? kMapTight : kMapSeen;
+  });
   map.set_overlay(&layer, 0xff);
   auto brute = [&](Vec2 a, Vec2 b, std::uint8_t forbidden) {
     const int n = static_cast<int>(std::max(1.0, std::ceil(distance(a, b) / 0.125)));
@@ -341,12 +354,7 @@ TEST(MemoryMap, CopyFlagsReadsEachCellAsFlagsDoes) {
   MemoryMap map(bounds, 0.25);
   MapLayer layer;
   std::mt19937_64 rng(23);
-  for (int k = 0; k < 3000; ++k) {
-    const auto ix = static_cast<std::int32_t>(rng() % 130), iy = static_cast<std::int32_t>(rng() % 160);
-    const auto f = static_cast<std::uint8_t>(1u << (rng() % 5));
-    if (k % 2 == 0) map.add(ix, iy, f);
-    else layer.add({.ix = ix + 60, .iy = iy, .flags = f});
-  }
+  scatter_cells(map, layer, rng, 3000, 130, 160, 60, [&](int) { return static_cast<std::uint8_t>(1u << (rng() % 5)); });
   map.set_overlay(&layer, static_cast<std::uint8_t>(~kMapClosed));
   std::vector<std::uint8_t> out;
   for (int k = 0; k < 200; ++k) {
