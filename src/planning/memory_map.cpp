@@ -1297,7 +1297,7 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
 std::size_t GoalField::memory_bytes() const {
   std::size_t rim = 0;
   for (const std::vector<double>& e : rim_extra_) rim += e.capacity() * sizeof(double);
-  return value_.capacity() * sizeof(double) + flags_.capacity() + rim;
+  return value_.capacity() * sizeof(double) + flags_.capacity() + rim + read_vos_.capacity() * sizeof(VirtualObstacle);
 }
 
 bool GoalField::near_cut(Vec2 p) const {
