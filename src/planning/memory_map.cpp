@@ -22,6 +22,17 @@ MemoryMap::MemoryMap(const Aabb& bounds, double resolution)
 
 namespace {
 
+/// The cells [x0, x1] x [y0, y1] of the box round a virtual obstacle: those its disc may mark
+/// (GoalField::load_flags()), and so those a field must read again when it comes or goes.
+struct CellBox {
+  std::int32_t x0, y0, x1, y1;
+};
+CellBox cells_round(const MemoryMap& map, const VirtualObstacle& v) {
+  const auto [x0, y0] = map.cell_of(v.center - Vec2{v.radius, v.radius});
+  const auto [x1, y1] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+  return {x0, y0, x1, y1};
+}
+
 /// The length in cells of the shortest 8-connected way between two cells over free ground.
 double octile_distance(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by) {
   const double dx = std::abs(ax - bx), dy = std::abs(ay - by);
@@ -532,8 +543,7 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
     }
     // The way round a virtual obstacle may lie beyond every known cell.
     for (const VirtualObstacle& v : rule == FieldRule::Solid ? std::span<const VirtualObstacle>{} : vos) {
-      const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
-      const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+      const auto [ax, ay, bx, by] = cells_round(map, v);
       lo_x = std::min(lo_x, ax);
       lo_y = std::min(lo_y, ay);
       hi_x = std::max(hi_x, bx);
@@ -779,8 +789,7 @@ void GoalField::load_flags(const MemoryMap& map, std::span<const VirtualObstacle
   if (rule_ == FieldRule::Solid) return;
   const double res = map.resolution();
   for (const VirtualObstacle& v : vos) {
-    const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
-    const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+    const auto [ax, ay, bx, by] = cells_round(map, v);
     for (std::int32_t y = std::max(ay, ya); y <= std::min(by, yb - 1); ++y) {
       for (std::int32_t x = std::max(ax, xa); x <= std::min(bx, xb - 1); ++x) {
         if (distance(map.center(x, y), v.center) > v.radius + 0.5 * res) continue;
@@ -833,8 +842,7 @@ void GoalField::changed_cells(const MemoryMap& map, std::span<const VirtualObsta
     for (const std::span<const VirtualObstacle> list : {vos, std::span<const VirtualObstacle>(read_vos_)}) {
       for (const VirtualObstacle& v : list) {
         // The cells load_flags() may mark for it, by tile, within the box.
-        const auto [ax, ay] = map.cell_of(v.center - Vec2{v.radius, v.radius});
-        const auto [bx, by] = map.cell_of(v.center + Vec2{v.radius, v.radius});
+        const auto [ax, ay, bx, by] = cells_round(map, v);
         const std::int32_t ia = std::max(ax / kTile - tx0, 0), ib = std::min(bx / kTile - tx0, ntx - 1);
         const std::int32_t ja = std::max(ay / kTile - ty0, 0), jb = std::min(by / kTile - ty0, nty - 1);
         for (std::int32_t j = ja; j <= jb; ++j) {
