@@ -1389,12 +1389,23 @@ double GoalField::cell_value(std::int32_t ix, std::int32_t iy) const {
 
 double GoalField::read_beyond(std::size_t k) const {
   // A cell the rule lets the field enter, without a value in a focused field: it may lie beyond
-  // the focus only, so every value is computed first. (A cell the rule forbids has none in the
-  // whole box either, but for the goal's, which always has its value.)
+  // the focus only. Most such reads lie just beyond it (the robot has moved off the way the
+  // bound was found on, or a repair raised the robot's value): the focus is doubled and the box
+  // solved again, and only when that still leaves the cell out is every value computed. Below
+  // any bound the values are the whole box's, so each gives the same reads. (A cell the rule
+  // forbids has none in the whole box either, but for the goal's, which always has its value.)
   if ((flags_[k] & forbidden_flags(rule_)) == 0) {
-    complete();
+    widen();
+    if (value_[k] == kInfinity) complete();
   }
   return value_[k];
+}
+
+void GoalField::widen() const {
+  if (!partial_) return;
+  focus_ *= 2.0;  // and so for the field's repairs too
+  load_costs();
+  solve();
 }
 
 void GoalField::complete() const {

@@ -504,10 +504,12 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
   // Once the window has grown (the box held no way, or brought no progress), a cut box's sides
   // take in the walls known beyond it as well.
   auto grown = [&] { return window_margin_ > first_window(obs); };
-  // Focused on the robot: the values that can matter to it before the next refresh, those of the
-  // ways from it and of every way within its sensor range of them (what it reads lies within its
-  // view); any other is computed when read.
-  const double focus = obs.sensor_range;
+  // Focused on the robot: what it reads until the next refresh lies on the way down from it,
+  // which any focus holds, and round it, among its candidates a step away, which a focus of two
+  // steps holds over free ground. Any other value is computed when read (the focus widened), so
+  // the focus decides what is computed first, not what is read: one sensor range computed twice
+  // the cells, for the same reads (PERFORMANCE.md, "Issue 14, tenth pass").
+  const double focus = 2.0 * params_.step;
   for (; !repaired;) {
     field_.compute(map_, obs.goal, p, known_vos_, FieldRule::Plan, 3.0, 4.0, 16.0, window_margin_,
                    params_.unknown_cost, grown(), focus);

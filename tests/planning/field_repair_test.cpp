@@ -277,6 +277,51 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
   EXPECT_EQ(fewer, cases);
 }
 
+// A read just beyond the focus (the robot a few cells off the way the bound was found on)
+// widens the focus rather than computing the whole box: the field then values more cells but
+// still leaves some out, and every read, then and after, gives the whole box's value to the bit.
+TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
+  int widened = 0, cases = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    const bool cut = seed % 2 == 0;
+    MemoryMap map({{0.0, 0.0}, {cut ? 400.0 : 40.0, 40.0}}, 0.25);
+    scatter(map, rng, 140, {20.0, 20.0}, 19.0);
+    for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
+    map.add(0, 0, kMapSeen);
+    map.add(map.width() - 1, map.height() - 1, kMapSeen);
+    const Vec2 robot{6.0, 5.0}, goal = cut ? Vec2{390.0, 33.0} : Vec2{31.0, 33.0};
+    const double window = cut ? 10.0 : GoalField::kInfinity;
+    GoalField whole, focused;
+    whole.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, window, 2.0);
+    focused.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, window, 2.0, false, 2.0);
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    if (!std::isfinite(whole.at(robot))) continue;
+    ++cases;
+    // Round the robot, nearest first, until a read values more cells: the first read beyond.
+    const std::size_t before = focused.valued_cells();
+    bool beyond = false;
+    for (double r = 0.25; r <= 6.0 && !beyond; r += 0.25) {
+      for (int a = 0; a < 24 && !beyond; ++a) {
+        const Vec2 c = robot + r * Vec2{std::cos(a * std::numbers::pi / 12.0), std::sin(a * std::numbers::pi / 12.0)};
+        ASSERT_EQ(focused.at(c), whole.at(c));
+        beyond = focused.valued_cells() != before;
+      }
+    }
+    ASSERT_TRUE(beyond);
+    EXPECT_GT(focused.valued_cells(), before);
+    widened += focused.valued_cells() < whole.valued_cells() ? 1 : 0;
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); x += cut ? 7 : 1) {
+        const Vec2 c = map.center(x, y);
+        ASSERT_EQ(focused.at(c), whole.at(c)) << "cell " << x << ", " << y;
+      }
+    }
+  }
+  EXPECT_GE(cases, 6);
+  EXPECT_EQ(widened, cases);
+}
+
 // The same through repairs: update() keeps the focus of compute(), and its reads give what a
 // field of the whole box computed anew on the new map gives; at least 40 of the 60 repairs
 // must keep cells out, or the focus saves nothing.

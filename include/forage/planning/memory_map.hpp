@@ -237,8 +237,9 @@ class GoalField {
   /// robot near where it is now (a focused Dijkstra, as A* focuses one on its start): at the
   /// cells whose value plus their octile distance to the robot's cell (at the least cost a cell
   /// may have) is less than the robot's value plus focus. A cell outside that is computed when
-  /// first read: at(), descent() and step_down() read every value as the whole box would give
-  /// it, to the bit, and update() keeps the same focus (issue 14.4).
+  /// first read (the focus doubled, or if that is not enough, the whole box): at(), descent()
+  /// and step_down() read every value as the whole box would give it, to the bit, and update()
+  /// keeps the focus (issue 14.4).
   void compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos, FieldRule rule,
                double vo_cost = 3.0, double roomy_cost = 4.0, double tight_cost = 16.0,
                double window = kInfinity, double unknown_cost = 1.0, bool walls_beyond = false,
@@ -352,8 +353,12 @@ class GoalField {
     const double v = value_[k];
     return v != kInfinity || !partial_ ? v : read_beyond(k);
   }
-  /// read() of a cell without a value in a field with cells left out.
+  /// read() of a cell without a value in a field with cells left out: the focus widened, then
+  /// if need be every value computed.
   double read_beyond(std::size_t k) const;
+  /// A focused field that has cells without a value solved again with twice the focus, kept
+  /// from then on.
+  void widen() const;
   /// Every value of a focused field that has cells without one, and no focus from then on.
   void complete() const;
   /// update() gives up repairing, and solves the box anew, once more than the box's cells
