@@ -231,6 +231,30 @@ TEST(GoalField, HoldsTheValuesOfAHeapDijkstraToTheBit) {
   }
 }
 
+// The focus tests' map: blobs of flags and seen ground over 40 m x 40 m, or over a 400 m arena
+// whose box is cut round the robot; its corners flagged, so that the box is the whole map.
+MemoryMap focus_map(std::uint64_t seed, bool cut) {
+  std::mt19937_64 rng(seed);
+  MemoryMap map({{0.0, 0.0}, {cut ? 400.0 : 40.0, 40.0}}, 0.25);
+  scatter(map, rng, 140, {20.0, 20.0}, 19.0);
+  for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
+  map.add(0, 0, kMapSeen);
+  map.add(map.width() - 1, map.height() - 1, kMapSeen);
+  return map;
+}
+constexpr Vec2 kFocusRobot{6.0, 5.0};
+Vec2 focus_goal(bool cut) { return cut ? Vec2{390.0, 33.0} : Vec2{31.0, 33.0}; }
+
+/// Every read of focused, over every column_step-th column of the map, gives whole's value.
+void expect_reads_as(const GoalField& focused, const GoalField& whole, const MemoryMap& map, int column_step) {
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); x += column_step) {
+      const Vec2 c = map.center(x, y);
+      ASSERT_EQ(focused.at(c), whole.at(c)) << "cell " << x << ", " << y;
+    }
+  }
+}
+
 // A robot's field focused on it (issue 14.4): only the cells whose value plus their octile
 // distance to the robot lies within the focus of the robot's value are computed, and a read of
 // any other computes the rest first. Every read must give the whole box's value to the bit; the
@@ -242,15 +266,10 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
   for (const double unknown : {2.0, 1e5}) {
     for (const FieldRule rule : {FieldRule::Plan, FieldRule::Explore}) {
       for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-        std::mt19937_64 rng(seed);
         const bool cut = seed % 2 == 0;
-        MemoryMap map({{0.0, 0.0}, {cut ? 400.0 : 40.0, 40.0}}, 0.25);
-        scatter(map, rng, 140, {20.0, 20.0}, 19.0);
-        for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
-        map.add(0, 0, kMapSeen);
-        map.add(map.width() - 1, map.height() - 1, kMapSeen);
+        const MemoryMap map = focus_map(seed, cut);
         const std::vector<VirtualObstacle> vos{{.center = {14.0, 25.0}, .radius = 3.0}};
-        const Vec2 robot{6.0, 5.0}, goal = cut ? Vec2{390.0, 33.0} : Vec2{31.0, 33.0};
+        const Vec2 robot = kFocusRobot, goal = focus_goal(cut);
         const double window = cut ? 10.0 : GoalField::kInfinity;
         GoalField whole, focused;
         whole.compute(map, goal, robot, vos, rule, 3.0, 4.0, 16.0, window, unknown);
@@ -264,12 +283,7 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
         // The way down, and every neighbour of it step_down() reads, lie within the focus.
         EXPECT_EQ(focused.descent(robot, 4000), whole.descent(robot, 4000));
         EXPECT_EQ(focused.valued_cells(), valued);
-        for (int y = 0; y < map.height(); ++y) {
-          for (int x = 0; x < map.width(); x += cut ? 7 : 1) {
-            const Vec2 c = map.center(x, y);
-            ASSERT_EQ(focused.at(c), whole.at(c)) << "cell " << x << ", " << y;
-          }
-        }
+        expect_reads_as(focused, whole, map, cut ? 7 : 1);
       }
     }
   }
@@ -283,14 +297,9 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
 TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
   int widened = 0, cases = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    std::mt19937_64 rng(seed);
     const bool cut = seed % 2 == 0;
-    MemoryMap map({{0.0, 0.0}, {cut ? 400.0 : 40.0, 40.0}}, 0.25);
-    scatter(map, rng, 140, {20.0, 20.0}, 19.0);
-    for (int k = 0; k < 400; ++k) map.see({std::uniform_real_distribution<double>(2.0, 38.0)(rng), 20.0 + 18.0 * std::sin(k)}, 1.5, nullptr);
-    map.add(0, 0, kMapSeen);
-    map.add(map.width() - 1, map.height() - 1, kMapSeen);
-    const Vec2 robot{6.0, 5.0}, goal = cut ? Vec2{390.0, 33.0} : Vec2{31.0, 33.0};
+    const MemoryMap map = focus_map(seed, cut);
+    const Vec2 robot = kFocusRobot, goal = focus_goal(cut);
     const double window = cut ? 10.0 : GoalField::kInfinity;
     GoalField whole, focused;
     whole.compute(map, goal, robot, {}, FieldRule::Plan, 3.0, 4.0, 16.0, window, 2.0);
@@ -311,12 +320,7 @@ TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
     ASSERT_TRUE(beyond);
     EXPECT_GT(focused.valued_cells(), before);
     widened += focused.valued_cells() < whole.valued_cells() ? 1 : 0;
-    for (int y = 0; y < map.height(); ++y) {
-      for (int x = 0; x < map.width(); x += cut ? 7 : 1) {
-        const Vec2 c = map.center(x, y);
-        ASSERT_EQ(focused.at(c), whole.at(c)) << "cell " << x << ", " << y;
-      }
-    }
+    expect_reads_as(focused, whole, map, cut ? 7 : 1);
   }
   EXPECT_GE(cases, 6);
   EXPECT_EQ(widened, cases);
