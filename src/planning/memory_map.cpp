@@ -604,6 +604,7 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   fx_ = rx - x0_;
   fy_ = ry - y0_;
   focus_ = focus;
+  widenings_ = 0;
   double least = kInfinity;
   for (int f = 0; f < 256; ++f) least = std::min(least, cost(static_cast<std::uint8_t>(f)));
   focus_scale_ = std::isfinite(focus) ? least * map.resolution() * (1.0 - 1e-9) : 0.0;
@@ -1391,11 +1392,15 @@ double GoalField::read_beyond(std::size_t k) const {
   // A cell the rule lets the field enter, without a value in a focused field: it may lie beyond
   // the focus only. Most such reads lie just beyond it (the robot has moved off the way the
   // bound was found on, or a repair raised the robot's value): the focus is doubled and the box
-  // solved again, and only when that still leaves the cell out is every value computed. Below
-  // any bound the values are the whole box's, so each gives the same reads. (A cell the rule
-  // forbids has none in the whole box either, but for the goal's, which always has its value.)
+  // solved again. Only when that still leaves the cell out, or the field has been widened
+  // kMostWidenings times already, is every value computed. Below any bound the values are the
+  // whole box's, so each gives the same reads. (A cell the rule forbids has none in the whole
+  // box either, but for the goal's, which always has its value.)
   if ((flags_[k] & forbidden_flags(rule_)) == 0) {
-    widen();
+    if (widenings_ < kMostWidenings) {
+      ++widenings_;
+      widen();
+    }
     if (value_[k] == kInfinity) complete();
   }
   return value_[k];

@@ -320,6 +320,19 @@ TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
     ASSERT_TRUE(beyond);
     EXPECT_GT(focused.valued_cells(), before);
     widened += focused.valued_cells() < whole.valued_cells() ? 1 : 0;
+    // Rings farther out, until every value is computed: each read beyond the focus widened so
+    // far widens it again, kMostWidenings times in all, and the next completes the field.
+    int reads_beyond = 1;
+    for (double r = 0.25; r <= 40.0 && focused.valued_cells() < whole.valued_cells(); r += 0.25) {
+      for (int a = 0; a < 24; ++a) {
+        const Vec2 c = robot + r * Vec2{std::cos(a * std::numbers::pi / 12.0), std::sin(a * std::numbers::pi / 12.0)};
+        const std::size_t had = focused.valued_cells();
+        ASSERT_EQ(focused.at(c), whole.at(c));
+        reads_beyond += focused.valued_cells() != had ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(focused.valued_cells(), whole.valued_cells());
+    EXPECT_EQ(reads_beyond, GoalField::kMostWidenings + 1);
     expect_reads_as(focused, whole, map, cut ? 7 : 1);
   }
   EXPECT_GE(cases, 6);

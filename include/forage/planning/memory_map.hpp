@@ -277,6 +277,11 @@ class GoalField {
 
   /// Most cells a side of the field's box: 768, beyond every arena of scenarios/ at 0.5 m.
   static constexpr std::int32_t kMaxSide = 768;
+  /// A field read beyond its focus this often since compute() reads widely: the next read beyond
+  /// computes every value. Two: on `BM_SwarmMemory/1000` as fast as no limit, and on the
+  /// enclosed-goal scenario, where the robot's reads range over the whole box, as fast as
+  /// completing at once (PERFORMANCE.md, "Issue 14, tenth pass").
+  static constexpr int kMostWidenings = 2;
   /// The way down the field from p to the goal: cell centres, each the lowest neighbour of the
   /// one before, at most max_cells of them; empty when p's cell has no finite value.
   std::vector<Vec2> descent(Vec2 p, std::size_t max_cells) const;
@@ -353,8 +358,8 @@ class GoalField {
     const double v = value_[k];
     return v != kInfinity || !partial_ ? v : read_beyond(k);
   }
-  /// read() of a cell without a value in a field with cells left out: the focus widened, then
-  /// if need be every value computed.
+  /// read() of a cell without a value in a field with cells left out: the focus widened (at
+  /// most kMostWidenings times a field), then if need be every value computed.
   double read_beyond(std::size_t k) const;
   /// A focused field that has cells without a value solved again with twice the focus, kept
   /// from then on.
@@ -393,6 +398,7 @@ class GoalField {
   double focus_scale_ = 0.0;
   mutable double bound_ = kInfinity;
   mutable bool partial_ = false;
+  mutable int widenings_ = 0;  // since compute()
   std::int32_t gx_ = 0, gy_ = 0;     // the goal's cell
   FieldRule rule_ = FieldRule::Plan;
   double vo_cost_ = 3.0, roomy_cost_ = 4.0, tight_cost_ = 16.0, unknown_cost_ = 1.0;
