@@ -1399,23 +1399,16 @@ double GoalField::read_beyond(std::size_t k) const {
   if ((flags_[k] & forbidden_flags(rule_)) == 0) {
     if (widenings_ < kMostWidenings) {
       ++widenings_;
-      widen();
+      refocus(2.0 * focus_);
     }
-    if (value_[k] == kInfinity) complete();
+    if (value_[k] == kInfinity) refocus(kInfinity);
   }
   return value_[k];
 }
 
-void GoalField::widen() const {
+void GoalField::refocus(double focus) const {
   if (!partial_) return;
-  focus_ *= 2.0;  // and so for the field's repairs too
-  load_costs();
-  solve();
-}
-
-void GoalField::complete() const {
-  if (!partial_) return;
-  focus_ = kInfinity;  // and so, unfocused, for the field's repairs too
+  focus_ = focus;  // and so for the field's repairs too
   load_costs();
   solve();
 }

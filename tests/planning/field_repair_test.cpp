@@ -307,12 +307,16 @@ TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     if (!std::isfinite(whole.at(robot))) continue;
     ++cases;
+    // 24 points on the ring of radius r round the robot.
+    auto ring = [&](double r, int a) {
+      return robot + r * Vec2{std::cos(a * std::numbers::pi / 12.0), std::sin(a * std::numbers::pi / 12.0)};
+    };
     // Round the robot, nearest first, until a read values more cells: the first read beyond.
     const std::size_t before = focused.valued_cells();
     bool beyond = false;
     for (double r = 0.25; r <= 6.0 && !beyond; r += 0.25) {
       for (int a = 0; a < 24 && !beyond; ++a) {
-        const Vec2 c = robot + r * Vec2{std::cos(a * std::numbers::pi / 12.0), std::sin(a * std::numbers::pi / 12.0)};
+        const Vec2 c = ring(r, a);
         ASSERT_EQ(focused.at(c), whole.at(c));
         beyond = focused.valued_cells() != before;
       }
@@ -325,7 +329,7 @@ TEST(FieldFocus, AReadJustBeyondTheFocusWidensIt) {
     int reads_beyond = 1;
     for (double r = 0.25; r <= 40.0 && focused.valued_cells() < whole.valued_cells(); r += 0.25) {
       for (int a = 0; a < 24; ++a) {
-        const Vec2 c = robot + r * Vec2{std::cos(a * std::numbers::pi / 12.0), std::sin(a * std::numbers::pi / 12.0)};
+        const Vec2 c = ring(r, a);
         const std::size_t had = focused.valued_cells();
         ASSERT_EQ(focused.at(c), whole.at(c));
         reads_beyond += focused.valued_cells() != had ? 1 : 0;

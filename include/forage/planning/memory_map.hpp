@@ -361,11 +361,9 @@ class GoalField {
   /// read() of a cell without a value in a field with cells left out: the focus widened (at
   /// most kMostWidenings times a field), then if need be every value computed.
   double read_beyond(std::size_t k) const;
-  /// A focused field that has cells without a value solved again with twice the focus, kept
-  /// from then on.
-  void widen() const;
-  /// Every value of a focused field that has cells without one, and no focus from then on.
-  void complete() const;
+  /// A focused field that has cells without a value solved again with focus (infinite: every
+  /// value), kept from then on.
+  void refocus(double focus) const;
   /// update() gives up repairing, and solves the box anew, once more than the box's cells
   /// divided by this lost their values: an eighth, the cheaper way on BM_SwarmMemory (a
   /// quarter and a half were slower).
