@@ -60,6 +60,10 @@ std::span<const std::uint32_t> RobotNeighbourList::around(const RobotBodies& bod
     // The bodies whose box comes within range + skin: a robot that can reach within range of
     // p before the list is taken again was that near when it was taken.
     bodies.index.query_disc(p, range + skin_, robots_);
+    if (!bodies.robots.empty()) {
+      std::sort(robots_.begin(), robots_.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return bodies.robots[a] < bodies.robots[b]; });
+    }
     centre_ = p;
     range_ = range;
     drift_at_ = bodies.drift;
@@ -203,7 +207,7 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
     if (j == i || !bodies.in_world[j]) continue;
     const SurfacePoint s = closest_point_on_circle(bodies.centres()[j], bodies.radii()[j], p);
     if (s.distance > range) continue;
-    out.push_back({SensedKind::Robot, j, &bodies.discs[j], {}, bodies.velocities[j], s});
+    out.push_back({SensedKind::Robot, bodies.robot_of(j), &bodies.discs[j], {}, bodies.velocities[j], s});
   }
 }
 
@@ -251,9 +255,12 @@ LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const W
       if (j == i) return d;
       const Circle& c = std::get<Circle>(bodies.discs[j]);
       const double hit_at = ray_capsule(p, u, {c.center, c.center, c.radius});
-      if (hit_at < d && hit_at <= s.range) {
+      // Of two robots met at one distance, the lower robot index, whatever the slots' order.
+      const std::uint32_t robot = bodies.robot_of(j);
+      const bool tie = hit_at == d && met.kind == SensedKind::Robot && robot < met.id;
+      if ((hit_at < d || tie) && hit_at <= s.range) {
         d = hit_at;
-        met = {.kind = SensedKind::Robot, .id = j, .velocity = bodies.velocities[j]};
+        met = {.kind = SensedKind::Robot, .id = robot, .velocity = bodies.velocities[j]};
       }
       return d;
     });
@@ -295,7 +302,8 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
     sense(world, boundary, bodies, i, a.state.pose.position, scenario.sensor.range, t, a.neighbours,
           a.robot_neighbours, sensed);
   }
-  a.known_vos.around(board, i, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
+  const std::uint32_t robot = bodies.robot_of(i);  // what the board knows it by
+  a.known_vos.around(board, robot, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
   const Observation obs{.t = t,
                         .pose = a.state.pose,
                         .velocity = a.velocity(),
@@ -307,7 +315,7 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
                         .scan = laser,
                         .hit_points = a.hit_points,
                         .virtual_obstacles = virtual_obstacles,
-                        .shared_map = board.map_known_by(i),
+                        .shared_map = board.map_known_by(robot),
                         .swarm_map = board.map_layer()};
   PlanStep step = a.planner->step(obs);
   a.plan_status = step.status;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <utility>
 
 #include "forage/planning/memory_map.hpp"
 
@@ -22,6 +25,44 @@ void for_each_index(Executor* executor, std::size_t n, const Body& body) {
   });
 }
 
+/// The index along a Hilbert curve over a 2^16 x 2^16 grid of cell (x, y) (Hilbert 1891; the
+/// iterative form of Warren, Hacker's Delight, 2nd ed., 16-2): cells near on the curve are
+/// near in the plane.
+std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+  constexpr std::uint32_t kSide = 1u << 16;
+  std::uint64_t d = 0;
+  for (std::uint32_t s = kSide / 2; s > 0; s /= 2) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = kSide - 1 - x;
+        y = kSide - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+/// The robots by the Hilbert index of where they are (at[i], robot i's position) over the
+/// bounds, ties in robot order: Simulation's slots (RobotBodies::robots).
+std::vector<std::uint32_t> slots_by_position(std::span<const Vec2> at, const Aabb& bounds) {
+  const std::size_t n = at.size();
+  std::vector<std::uint64_t> key(n);
+  auto cell = [](double v, double lo, double hi) {
+    const double f = hi > lo ? (v - lo) / (hi - lo) : 0.0;
+    return static_cast<std::uint32_t>(std::clamp(f, 0.0, 1.0) * 65535.0);  // NaN: validate() refuses it
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    key[i] = hilbert_index(cell(at[i].x, bounds.min.x, bounds.max.x), cell(at[i].y, bounds.min.y, bounds.max.y));
+  }
+  std::vector<std::uint32_t> robots(n);
+  for (std::size_t i = 0; i < n; ++i) robots[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(robots.begin(), robots.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return robots;
+}
+
 }  // namespace
 
 Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> board, SimOptions options)
@@ -33,10 +74,19 @@ Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> 
   agents_.reserve(n);
   trace_.robots.resize(n);
   bodies_ = RobotBodies(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Robots that start near each other get nearby slots, and their agents (and planners) are
+  // made in slot order: a robot's neighbours' bodies, and the next robot's state, then lie
+  // near in memory (PERFORMANCE.md, "Issue 14, eleventh pass"). Outputs stay in robot order.
+  std::vector<Vec2> starts(n);
+  for (std::size_t i = 0; i < n; ++i) starts[i] = scenario_.robots[i].start;
+  bodies_.robots = slots_by_position(starts, scenario_.bounds);
+  slot_of_.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t i = bodies_.robots[s];
+    slot_of_[i] = static_cast<std::uint32_t>(s);
     const RobotAgent& a = agents_.emplace_back(make_robot_agent(scenario_, i));
     trace_.robots[i] = start_trace(scenario_, world_, a, i);
-    bodies_.discs[i] = Circle{a.state.pose.position, scenario_.robot.radius};
+    bodies_.discs[s] = Circle{a.state.pose.position, scenario_.robot.radius};
   }
   rebuild_robot_index();
 }
@@ -65,7 +115,7 @@ bool Simulation::step() {
   const double r = scenario_.robot.radius;
   const std::vector<std::uint32_t>& running = bodies_.running;
 
-  // Phase 1: sense, plan and command from the state at t only.
+  // Phase 1: sense, plan and command from the state at t only. (running holds slots.)
   for_each_index(options_.executor, running.size(), [&](std::size_t k) {
     plan(agents_[running[k]], running[k], scenario_, world_, boundary_, bodies_, *board_, t_);
   });
@@ -101,8 +151,8 @@ bool Simulation::step() {
   // Outcomes and samples, each robot's own.
   const bool keep_scans = options_.scan_every != 0 && scenario_.sensor.model == SensorModel::Lidar;
   for_each_index(options_.executor, running.size(), [&](std::size_t k) {
-    const std::uint32_t i = running[k];
-    RobotAgent& a = agents_[i];
+    RobotAgent& a = agents_[running[k]];
+    const std::uint32_t i = bodies_.robot_of(running[k]);
     record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
     // The scan this tick was planned from, cast at t_prev: on the period from t = 0, and the
     // robot's last.
@@ -114,8 +164,9 @@ bool Simulation::step() {
   // then delivers what it can at t.
   std::vector<Vec2> positions(agents_.size());
   std::vector<std::uint8_t> in_world(agents_.size(), 0);
-  for (std::uint32_t i : running) {
-    RobotAgent& a = agents_[i];
+  for (std::uint32_t i = 0; i < agents_.size(); ++i) {
+    if (!bodies_.in_world[slot_of_[i]]) continue;  // as at t: the index is rebuilt below
+    RobotAgent& a = agents_[slot_of_[i]];
     record_virtual_obstacles(a, i, trace_, t_);
     board_->publish(a.proposed);
     a.proposed.clear();
@@ -136,7 +187,8 @@ bool Simulation::step() {
 std::vector<RobotMemory> Simulation::memories() const {
   std::vector<RobotMemory> out;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    const MemoryMap* map = agents_[i].planner ? agents_[i].planner->memory() : nullptr;
+    const RobotAgent& a = agents_[slot_of_[i]];
+    const MemoryMap* map = a.planner ? a.planner->memory() : nullptr;
     if (map == nullptr) continue;
     RobotMemory m{.robot = scenario_.robots[i].name, .origin = scenario_.bounds.min, .resolution = map->resolution()};
     for (const MapCell& c : map->cells()) m.cells.push_back({c.ix, c.iy, c.flags, map->log_odds(c.ix, c.iy)});

@@ -3,6 +3,8 @@
 // along random walks through worlds of every shape, with moving obstacles, whatever the skin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
 
 #include "forage/sim/robot_step.hpp"
@@ -201,6 +203,86 @@ TEST(RobotNeighbourList, SensesTheRobotsBruteForceFindsAsAllMoveLeaveJoinAndJump
     for (std::uint32_t i = 0; i < n; i += 7) rebuilds += lists[i].rebuilds();
     EXPECT_LT(rebuilds, 43u * 200u) << "every list was taken again every tick";
   }
+}
+
+// Simulation keeps robots by slot, in the order of their starts along a Hilbert curve, not in
+// robot order (RobotBodies::robots). What a robot senses, omni or by lidar, must not depend on
+// that: the same robots, named by robot index, in the same order, as every tick of a random
+// walk reuses or takes again each neighbour list.
+TEST(RobotBodies, SlotsChangeNothingARobotSenses) {
+  const World world = mixed_world(5, 150, 60.0);
+  const std::array<Shape, 4> boundary = boundary_slabs(world.bounds());
+  Scenario s;
+  s.bounds = world.bounds();
+  s.robot.radius = 0.3;
+  s.sensor.range = 6.0;
+  s.sensor.rays = 180;
+  Scenario lidar = s;
+  lidar.sensor.model = SensorModel::Lidar;
+  const std::size_t n = 200;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> at(0.0, 60.0), step(-0.2, 0.2), chance(0.0, 1.0);
+  std::vector<Vec2> pos(n), vel(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    // Half the robots in pairs at one point, so that the lidar meets ties between robots.
+    pos[j] = j % 2 == 1 && j < n / 2 ? pos[j - 1] : Vec2{at(rng), at(rng)};
+    vel[j] = {step(rng), step(rng)};
+  }
+  RobotBodies by_robot(n), by_slot(n);
+  by_slot.robots.resize(n);
+  for (std::uint32_t k = 0; k < n; ++k) by_slot.robots[k] = k;
+  std::shuffle(by_slot.robots.begin(), by_slot.robots.end(), rng);
+  std::vector<std::uint32_t> slot_of(n);
+  for (std::uint32_t k = 0; k < n; ++k) slot_of[by_slot.robots[k]] = k;
+  auto agents = [&](const Scenario& sc) {
+    std::vector<RobotAgent> out;
+    for (std::size_t j = 0; j < n; ++j) {
+      RobotAgent r;
+      r.neighbours = NeighbourList(neighbour_skin(sc));
+      r.robot_neighbours = RobotNeighbourList(neighbour_skin(sc));
+      out.push_back(std::move(r));
+    }
+    return out;
+  };
+  std::vector<RobotAgent> a = agents(s), b = agents(s);
+  std::vector<RobotAgent> la = agents(lidar), lb = agents(lidar);
+  auto same = [](const std::vector<SensedObstacle>& u, const std::vector<SensedObstacle>& v) {
+    if (u.size() != v.size()) return false;
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      if (u[k].kind != v[k].kind || u[k].id != v[k].id || !(u[k].surface.point == v[k].surface.point) ||
+          u[k].surface.distance != v[k].surface.distance || !(u[k].velocity == v[k].velocity)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::size_t robots_sensed = 0;
+  for (int tick = 0; tick < 60; ++tick) {
+    for (std::uint32_t j = 0; j < n; ++j) {
+      // Short steps and few robots leaving or joining, so that most lists are used again.
+      if (tick > 0) pos[j] = pos[j] + Vec2{0.1 * step(rng), 0.1 * step(rng)};
+      const std::uint8_t in = chance(rng) < 0.003 ? !by_robot.in_world[j] : by_robot.in_world[j];
+      by_robot.discs[j] = by_slot.discs[slot_of[j]] = Circle{pos[j], s.robot.radius};
+      by_robot.velocities[j] = by_slot.velocities[slot_of[j]] = vel[j];
+      by_robot.in_world[j] = by_slot.in_world[slot_of[j]] = in;
+    }
+    by_robot.rebuild(s);
+    by_slot.rebuild(s);
+    for (std::uint32_t i = 0; i < n; i += 3) {
+      std::vector<SensedObstacle> u, v;
+      const std::uint32_t k = slot_of[i];
+      sense(world, boundary, by_robot, i, pos[i], s.sensor.range, 0.0, a[i].neighbours, a[i].robot_neighbours, u);
+      sense(world, boundary, by_slot, k, pos[i], s.sensor.range, 0.0, b[i].neighbours, b[i].robot_neighbours, v);
+      ASSERT_TRUE(same(u, v)) << "omni, robot " << i << " tick " << tick;
+      for (const SensedObstacle& o : u) robots_sensed += o.kind == SensedKind::Robot ? 1 : 0;
+      la[i].state.pose = lb[i].state.pose = {pos[i], 0.1 * tick};
+      scan(la[i], i, lidar, world, by_robot, 0.0, u);
+      scan(lb[i], k, lidar, world, by_slot, 0.0, v);
+      ASSERT_TRUE(same(u, v)) << "lidar, robot " << i << " tick " << tick;
+    }
+  }
+  EXPECT_GT(robots_sensed, 1000u) << "too few robots sensed to tell";
+  EXPECT_LT(b[0].robot_neighbours.rebuilds(), 30u) << "the lists were taken again every tick: their reuse is untested";
 }
 
 TEST(NeighbourList, IsTakenAgainWhenTheRangeChanges) {

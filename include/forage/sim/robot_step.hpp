@@ -75,11 +75,11 @@ class VirtualObstacleList {
 
 struct RobotBodies;
 
-/// The same for the other robots, who move too: the list holds the robots within range plus
-/// the skin of where it was taken, and stays sound while this robot's displacement from there
-/// plus the bodies' drift since (RobotBodies::drift: the sum over ticks of the largest step any
-/// robot took) is within the skin. A robot that joins the world (RobotBodies::epoch) voids
-/// every list. The list is in robot order, as the index gives them.
+/// The same for the other robots, who move too: the list holds the slots of the robots within
+/// range plus the skin of where it was taken, and stays sound while this robot's displacement
+/// from there plus the bodies' drift since (RobotBodies::drift: the sum over ticks of the
+/// largest step any robot took) is within the skin. A robot that joins the world
+/// (RobotBodies::epoch) voids every list. The list is in robot order (RobotBodies::robot_of).
 class RobotNeighbourList {
  public:
   RobotNeighbourList() = default;
@@ -146,12 +146,21 @@ std::array<Shape, 4> boundary_slabs(const Aabb& bounds);
 
 /// The robots a sensor may see at t: every robot's body and velocity, and an index over those
 /// still in the world. Docked and ended robots have left the world.
+///
+/// The bodies are held by slot. A slot is the robot's index in the scenario unless `robots`
+/// says otherwise: Simulation puts robots that start near each other in nearby slots, so that
+/// what a robot reads of its neighbours lies together in memory (issue 14.1). Everything a
+/// robot is told names the others by robot index (robot_of()), and lists them in robot order,
+/// so the slots change no result.
 struct RobotBodies {
   std::vector<Shape> discs;
   std::vector<Vec2> velocities;
   std::vector<std::uint8_t> in_world;
-  std::vector<std::uint32_t> running;  ///< the robots in the world, in robot order
-  GridIndex index;                     ///< of running's bodies, labelled with the robots' indices
+  std::vector<std::uint32_t> running;  ///< the slots of the robots in the world, in slot order
+  GridIndex index;                     ///< of running's bodies, labelled with their slots
+  /// The robot index of each slot; empty: every slot is its robot's index.
+  std::vector<std::uint32_t> robots;
+  std::uint32_t robot_of(std::uint32_t slot) const { return robots.empty() ? slot : robots[slot]; }
   /// The sum, over the rebuilds, of the largest distance a body in the world moved since the
   /// last one [m]: no two bodies have closed in on each other by more than twice its growth.
   double drift = 0.0;
@@ -173,8 +182,8 @@ struct RobotBodies {
   std::vector<std::uint8_t> last_in_world_;
 };
 
-/// What robot i at p senses at t: the world's obstacles (the static ones from its neighbour
-/// list), the edges, the other robots' bodies.
+/// What the robot of slot i at p senses at t: the world's obstacles (the static ones from its
+/// neighbour list), the edges, the other robots' bodies (named by robot index).
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,
            Vec2 p, double range, double t, NeighbourList& neighbours, RobotNeighbourList& robots,
            std::vector<SensedObstacle>& out);
@@ -183,14 +192,15 @@ void sense(const World& world, const std::array<Shape, 4>& boundary, const Robot
 /// the increment, centred on the heading, and its range limits.
 LaserScan lidar_geometry(const SensorParams& sensor);
 
-/// The lidar's scan by robot a (index i) at t (scenario.sensor, a lidar): rays against the
+/// The lidar's scan by robot a (slot i) at t (scenario.sensor, a lidar): rays against the
 /// world's obstacles, the arena's edges and the other robots' bodies, with noise and dropouts
 /// drawn from a.sensor_rng. a.ranges, a.hit_points and a.hit_discs get the scan; out gets one
 /// point obstacle per finite return, pointing into a.hit_discs.
 LaserScan scan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world, const RobotBodies& bodies,
                double t, std::vector<SensedObstacle>& out);
 
-/// Phase 1 for robot i at t: sense (omni, or the lidar's scan), query the board, step the planner, track the target.
+/// Phase 1 for the robot of slot i at t (RobotBodies::robot_of() names it to the board): sense
+/// (omni, or the lidar's scan), query the board, step the planner, track the target.
 void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World& world,
           const std::array<Shape, 4>& boundary, const RobotBodies& bodies, const VirtualObstacleBoard& board, double t);
 

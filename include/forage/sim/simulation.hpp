@@ -64,7 +64,8 @@ class Simulation {
   Scenario scenario_;
   World world_;
   std::unique_ptr<VirtualObstacleBoard> board_;
-  std::vector<RobotAgent> agents_;
+  std::vector<RobotAgent> agents_;  // by slot (RobotBodies::robots)
+  std::vector<std::uint32_t> slot_of_;  // by robot
   SimOptions options_;
   RobotBodies bodies_;  // each robot's body at t, what the others sense; bodies_.running: the running robots
   std::array<Shape, 4> boundary_;   // 1 m deep slabs just outside the bounds, sensed as walls
