@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <span>
 #include <utility>
 
 #include "forage/planning/memory_map.hpp"
@@ -45,21 +44,23 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
   return d;
 }
 
-/// The robots by the Hilbert index of where they are (at[i], robot i's position) over the
-/// bounds, ties in robot order: Simulation's slots (RobotBodies::robots).
-std::vector<std::uint32_t> slots_by_position(std::span<const Vec2> at, const Aabb& bounds) {
-  const std::size_t n = at.size();
-  std::vector<std::uint64_t> key(n);
+/// The robots by the Hilbert index of their starts over the bounds, ties in robot order:
+/// Simulation's slots (RobotBodies::robots).
+std::vector<std::uint32_t> slots_by_start(const Scenario& scenario) {
+  const std::size_t n = scenario.robots.size();
+  const Aabb& b = scenario.bounds;
   auto cell = [](double v, double lo, double hi) {
     const double f = hi > lo ? (v - lo) / (hi - lo) : 0.0;
     return static_cast<std::uint32_t>(std::clamp(f, 0.0, 1.0) * 65535.0);  // NaN: validate() refuses it
   };
+  std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    key[i] = hilbert_index(cell(at[i].x, bounds.min.x, bounds.max.x), cell(at[i].y, bounds.min.y, bounds.max.y));
+    const Vec2 p = scenario.robots[i].start;
+    key[i] = hilbert_index(cell(p.x, b.min.x, b.max.x), cell(p.y, b.min.y, b.max.y));
   }
   std::vector<std::uint32_t> robots(n);
   for (std::size_t i = 0; i < n; ++i) robots[i] = static_cast<std::uint32_t>(i);
-  std::stable_sort(robots.begin(), robots.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::stable_sort(robots.begin(), robots.end(), [&](std::uint32_t a, std::uint32_t c) { return key[a] < key[c]; });
   return robots;
 }
 
@@ -77,9 +78,7 @@ Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> 
   // Robots that start near each other get nearby slots, and their agents (and planners) are
   // made in slot order: a robot's neighbours' bodies, and the next robot's state, then lie
   // near in memory (PERFORMANCE.md, "Issue 14, eleventh pass"). Outputs stay in robot order.
-  std::vector<Vec2> starts(n);
-  for (std::size_t i = 0; i < n; ++i) starts[i] = scenario_.robots[i].start;
-  bodies_.robots = slots_by_position(starts, scenario_.bounds);
+  bodies_.robots = slots_by_start(scenario_);
   slot_of_.resize(n);
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t i = bodies_.robots[s];

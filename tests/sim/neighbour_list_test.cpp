@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <random>
+#include <string>
 
 #include "forage/sim/robot_step.hpp"
 
@@ -212,13 +213,6 @@ TEST(RobotNeighbourList, SensesTheRobotsBruteForceFindsAsAllMoveLeaveJoinAndJump
 TEST(RobotBodies, SlotsChangeNothingARobotSenses) {
   const World world = mixed_world(5, 150, 60.0);
   const std::array<Shape, 4> boundary = boundary_slabs(world.bounds());
-  Scenario s;
-  s.bounds = world.bounds();
-  s.robot.radius = 0.3;
-  s.sensor.range = 6.0;
-  s.sensor.rays = 180;
-  Scenario lidar = s;
-  lidar.sensor.model = SensorModel::Lidar;
   const std::size_t n = 200;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> at(0.0, 60.0), step(-0.2, 0.2), chance(0.0, 1.0);
@@ -228,6 +222,15 @@ TEST(RobotBodies, SlotsChangeNothingARobotSenses) {
     pos[j] = j % 2 == 1 && j < n / 2 ? pos[j - 1] : Vec2{at(rng), at(rng)};
     vel[j] = {step(rng), step(rng)};
   }
+  Scenario s;
+  s.bounds = world.bounds();
+  s.robot.radius = 0.3;
+  s.sensor.range = 6.0;
+  s.sensor.rays = 180;
+  s.goal = Vec2{30.0, 30.0};
+  for (std::size_t j = 0; j < n; ++j) s.robots.push_back({.name = "r" + std::to_string(j), .start = pos[j]});
+  Scenario lidar = s;
+  lidar.sensor.model = SensorModel::Lidar;
   RobotBodies by_robot(n), by_slot(n);
   by_slot.robots.resize(n);
   for (std::uint32_t k = 0; k < n; ++k) by_slot.robots[k] = k;
@@ -236,12 +239,7 @@ TEST(RobotBodies, SlotsChangeNothingARobotSenses) {
   for (std::uint32_t k = 0; k < n; ++k) slot_of[by_slot.robots[k]] = k;
   auto agents = [&](const Scenario& sc) {
     std::vector<RobotAgent> out;
-    for (std::size_t j = 0; j < n; ++j) {
-      RobotAgent r;
-      r.neighbours = NeighbourList(neighbour_skin(sc));
-      r.robot_neighbours = RobotNeighbourList(neighbour_skin(sc));
-      out.push_back(std::move(r));
-    }
+    for (std::size_t j = 0; j < n; ++j) out.push_back(make_robot_agent(sc, j, false));
     return out;
   };
   std::vector<RobotAgent> a = agents(s), b = agents(s);
