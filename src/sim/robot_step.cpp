@@ -150,7 +150,7 @@ std::array<Shape, 4> boundary_slabs(const Aabb& b) {
 
 void RobotBodies::rebuild(const Scenario& scenario) {
   running.clear();
-  std::vector<Aabb> boxes;
+  boxes_.clear();
   bool joined = last_.size() != discs.size();
   if (joined) {
     last_.assign(discs.size(), Vec2{});
@@ -164,7 +164,7 @@ void RobotBodies::rebuild(const Scenario& scenario) {
       continue;
     }
     running.push_back(static_cast<std::uint32_t>(i));
-    boxes.push_back(bounding_box(discs[i]));
+    boxes_.push_back(bounding_box(discs[i]));
     const Circle& disc = std::get<Circle>(discs[i]);
     const Vec2 c = disc.center;
     if (last_in_world_[i]) {
@@ -180,7 +180,7 @@ void RobotBodies::rebuild(const Scenario& scenario) {
   if (!(moved < std::numeric_limits<double>::infinity())) joined = true;
   drift += moved;
   if (joined) ++epoch;
-  index = GridIndex(boxes, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius), 64, running);
+  index.assign(boxes_, std::max(scenario.sensor.range, 4.0 * scenario.robot.radius), 64, running);
 }
 
 void sense(const World& world, const std::array<Shape, 4>& boundary, const RobotBodies& bodies, std::uint32_t i,

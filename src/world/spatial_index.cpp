@@ -6,6 +6,8 @@
 #include <functional>
 #include <limits>
 
+#include "huge_pages.hpp"
+
 namespace forage {
 
 namespace {
@@ -27,20 +29,34 @@ std::int64_t clamp_cell(double raw, std::int64_t n) {
 }  // namespace
 
 GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item,
-                     std::span<const std::uint32_t> labels)
-    : boxes_(boxes.begin(), boxes.end()), cell_size_(cell_size) {
+                     std::span<const std::uint32_t> labels) {
+  assign(boxes, cell_size, max_cells_per_item, labels);
+}
+
+void GridIndex::assign(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item,
+                       std::span<const std::uint32_t> labels) {
   assert(cell_size > 0.0 && "GridIndex cell_size must be > 0");
   assert(boxes.size() < std::numeric_limits<std::uint32_t>::max());
   assert((labels.empty() || labels.size() == boxes.size()) && "GridIndex: one label per box");
   assert(std::adjacent_find(labels.begin(), labels.end(), std::greater_equal<>()) == labels.end() &&
          "GridIndex labels must increase");
-  if (labels.size() == boxes.size()) labels_.assign(labels.begin(), labels.end());
-  if (!(cell_size_ > 0.0)) cell_size_ = 1.0;
+  size_ = boxes.size();
+  cell_size_ = cell_size > 0.0 ? cell_size : 1.0;
+  origin_ = {};
+  nx_ = 0;
+  ny_ = 0;
+  cell_start_.clear();
+  entries_.clear();
+  overflow_.clear();
+  // Item i is reported as label(i). Only the overflow list keeps boxes and labels of its own:
+  // binned items carry theirs in their entries.
+  auto label = [&](std::uint32_t i) { return labels.empty() ? i : labels[i]; };
+  auto to_overflow = [&](std::uint32_t i) { overflow_.push_back({boxes[i], label(i)}); };
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Aabb extent{{kInf, kInf}, {-kInf, -kInf}};
   bool any = false;
-  for (const Aabb& b : boxes_) {
+  for (const Aabb& b : boxes) {
     if (!is_finite(b)) continue;
     extent.min = {std::min(extent.min.x, b.min.x), std::min(extent.min.y, b.min.y)};
     extent.max = {std::max(extent.max.x, b.max.x), std::max(extent.max.y, b.max.y)};
@@ -49,7 +65,7 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
   if (!any) {
     // Nothing to bin; non-finite boxes (if any) go to the overflow list, where overlaps()
     // decides about them like about any other.
-    for (std::uint32_t i = 0; i < boxes_.size(); ++i) overflow_.push_back(i);
+    for (std::uint32_t i = 0; i < boxes.size(); ++i) to_overflow(i);
     return;
   }
   origin_ = extent.min;
@@ -57,7 +73,7 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
   // Keep the cell array proportional to the number of items: a few obstacles scattered
   // over a huge area with a small cell would otherwise ask for billions of empty cells.
   // The cell then grows; cell_size() reports the one in use.
-  const double max_cells = std::max(1024.0, 4.0 * static_cast<double>(boxes_.size()));
+  const double max_cells = std::max(1024.0, 4.0 * static_cast<double>(boxes.size()));
   const double wx = extent.max.x - origin_.x;
   const double wy = extent.max.y - origin_.y;
   cell_size_ = std::max({cell_size_, std::sqrt(wx * wy / max_cells), wx / max_cells,
@@ -76,51 +92,47 @@ GridIndex::GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cell
   struct CellRange {
     std::int64_t x0, x1, y0, y1;
   };
-  auto range_of = [this](const Aabb& b) {
-    return CellRange{clamp_cell(raw_cell(b.min.x, origin_.x, cell_size_), nx_),
-                     clamp_cell(raw_cell(b.max.x, origin_.x, cell_size_), nx_),
-                     clamp_cell(raw_cell(b.min.y, origin_.y, cell_size_), ny_),
-                     clamp_cell(raw_cell(b.max.y, origin_.y, cell_size_), ny_)};
+  // The cells an item is binned in; false when it goes to the overflow list instead.
+  auto range_of = [&](const Aabb& b, CellRange& r) {
+    if (!is_finite(b)) return false;
+    r = {clamp_cell(raw_cell(b.min.x, origin_.x, cell_size_), nx_), clamp_cell(raw_cell(b.max.x, origin_.x, cell_size_), nx_),
+         clamp_cell(raw_cell(b.min.y, origin_.y, cell_size_), ny_), clamp_cell(raw_cell(b.max.y, origin_.y, cell_size_), ny_)};
+    return (r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1) <= max_cells_per_item;
   };
 
-  // Counting sort into CSR: count per cell, prefix-sum, fill. Filling in item order leaves
-  // each cell's list sorted.
+  // Counting sort into CSR: cell_start_[c] counts cell c's entries, the running sum makes it
+  // the end of c's, and filling from the last item down makes it the start of c's, with each
+  // cell's list in item order. (Rebuilt in place, the arrays keep their memory.)
   const std::size_t cells = static_cast<std::size_t>(nx_ * ny_);
+  if (cell_start_.capacity() < cells + 1) detail::reserve_huge(cell_start_, cells + 1);
   cell_start_.assign(cells + 1, 0);
-  std::vector<bool> binned(boxes_.size(), false);
-  for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
-    const Aabb& b = boxes_[i];
-    if (!is_finite(b)) {
-      overflow_.push_back(i);
+  CellRange r{};
+  for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+    if (!range_of(boxes[i], r)) {
+      to_overflow(i);
       continue;
     }
-    const CellRange r = range_of(b);
-    const std::int64_t span = (r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1);
-    if (span > max_cells_per_item) {
-      overflow_.push_back(i);
-      continue;
-    }
-    binned[i] = true;
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
-      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) ++cell_start_[cell_key(cx, cy) + 1];
+      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) ++cell_start_[cell_key(cx, cy)];
   }
-  for (std::size_t c = 0; c < cells; ++c) {
-    assert(cell_start_[c + 1] <= std::numeric_limits<std::uint32_t>::max() - cell_start_[c]);
-    cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 1; c < cells; ++c) {
+    assert(cell_start_[c] <= std::numeric_limits<std::uint32_t>::max() - cell_start_[c - 1]);
+    cell_start_[c] += cell_start_[c - 1];
   }
-  entries_.resize(cell_start_[cells]);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
-    if (!binned[i]) continue;
+  const std::uint32_t total = cell_start_[cells - 1];
+  cell_start_[cells] = total;
+  if (entries_.capacity() < total) detail::reserve_huge(entries_, total);
+  entries_.resize(total);
+  for (std::uint32_t i = static_cast<std::uint32_t>(boxes.size()); i-- > 0;) {
+    const Aabb& b = boxes[i];
+    if (!range_of(b, r)) continue;
     // The box again in each of its cells, by coordinate: a query reads its cells' entries
-    // contiguously instead of through the index array into boxes_ (issue 14: that load was a
+    // contiguously instead of through an index array into the boxes (issue 14: that load was a
     // third of the query's time at 5,000 discs).
-    const Aabb& b = boxes_[i];
-    const CellRange r = range_of(b);
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy) {
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) {
-        entries_[fill[cell_key(cx, cy)]++] = {b.min.x, b.min.y, b.max.x, b.max.y, label(i),
-                                              static_cast<std::uint8_t>((cx == r.x0 ? 1 : 0) | (cy == r.y0 ? 2 : 0))};
+        entries_[--cell_start_[cell_key(cx, cy)]] = {b.min.x, b.min.y, b.max.x, b.max.y, label(i),
+                                                     static_cast<std::uint8_t>((cx == r.x0 ? 1 : 0) | (cy == r.y0 ? 2 : 0))};
       }
     }
   }
@@ -193,8 +205,8 @@ void GridIndex::query(const Aabb& q, std::vector<std::uint32_t>& out) const {
   visit_cells(q, out, [&](const Entry& e) {
     return (e.lo_x <= q.max.x) & (q.min.x <= e.hi_x) & (e.lo_y <= q.max.y) & (q.min.y <= e.hi_y);
   });
-  for (const std::uint32_t i : overflow_)
-    if (overlaps(boxes_[i], q)) out.push_back(label(i));
+  for (const Overflow& o : overflow_)
+    if (overlaps(o.box, q)) out.push_back(o.label);
   // One cell's items are in item order already: most small queries need no sort.
   if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
 }
@@ -218,9 +230,9 @@ void GridIndex::query_disc(Vec2 p, double r, std::vector<std::uint32_t>& out) co
   // met; one that is met but lies beyond r is dropped by the distance alone.
   visit_cells({{p.x - r, p.y - r}, {p.x + r, p.y + r}}, out,
               [&](const Entry& e) { return box_distance2(p, e.lo_x, e.lo_y, e.hi_x, e.hi_y) <= r2; });
-  for (const std::uint32_t i : overflow_) {
-    const Aabb& b = boxes_[i];
-    if (box_distance2(p, b.min.x, b.min.y, b.max.x, b.max.y) <= r2) out.push_back(label(i));
+  for (const Overflow& o : overflow_) {
+    const Aabb& b = o.box;
+    if (box_distance2(p, b.min.x, b.min.y, b.max.x, b.max.y) <= r2) out.push_back(o.label);
   }
   if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
 }

@@ -102,6 +102,31 @@ TEST(GridIndex, MatchesBruteForceOverCellSizes) {
   }
 }
 
+// One index rebuilt in place over sets that grow, shrink, empty and overflow answers as a
+// fresh one would: nothing of an earlier set (its cells, entries, overflow or extent) survives.
+TEST(GridIndex, AssignRebuildsInPlace) {
+  GridIndex index;
+  const std::vector<std::pair<std::size_t, int>> sets = {{400, 64}, {40, 64}, {0, 64}, {300, 0}, {1200, 4}, {7, 64}, {400, 64}};
+  std::uint64_t seed = 71;
+  for (const auto& [n, max_cells] : sets) {
+    const std::vector<Aabb> boxes = random_boxes(++seed, n);
+    index.assign(boxes, 1.5, max_cells);
+    SCOPED_TRACE(testing::Message() << n << " boxes, max_cells_per_item " << max_cells);
+    ASSERT_EQ(index.size(), boxes.size());
+    check_queries(index, boxes, seed + 1000, 200);
+    // And a ray meets what a fresh index's ray meets, in the same order.
+    const GridIndex fresh(boxes, 1.5, max_cells);
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 o{-60.0 + 2.4 * k, 30.0 - 1.2 * k};
+      const Vec2 u = from_angle(0.61 * k);
+      std::vector<std::uint32_t> want, got;
+      fresh.walk_ray(o, u, 90.0, [&](std::uint32_t i) { want.push_back(i); return 90.0; });
+      index.walk_ray(o, u, 90.0, [&](std::uint32_t i) { got.push_back(i); return 90.0; });
+      ASSERT_EQ(got, want) << k;
+    }
+  }
+}
+
 TEST(GridIndex, OverflowPath) {
   const std::vector<Aabb> boxes = random_boxes(11, 300);
   // 1: every item spanning two cells overflows; 0: every item overflows; huge: none does.

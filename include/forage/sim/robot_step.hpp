@@ -180,6 +180,7 @@ struct RobotBodies {
   std::vector<Vec2> last_;  // centres at the last rebuild
   std::vector<double> radii_;
   std::vector<std::uint8_t> last_in_world_;
+  std::vector<Aabb> boxes_;  // running's boxes, kept from rebuild to rebuild with the index
 };
 
 /// What the robot of slot i at p senses at t: the world's obstacles (the static ones from its

@@ -31,6 +31,10 @@ class GridIndex {
   /// when labels is empty.
   GridIndex(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item = 64,
             std::span<const std::uint32_t> labels = {});
+  /// Rebuilds the index in place, as the constructor would build it, keeping its arrays'
+  /// memory: for an index rebuilt every tick (the robots').
+  void assign(std::span<const Aabb> boxes, double cell_size, int max_cells_per_item = 64,
+              std::span<const std::uint32_t> labels = {});
 
   /// Appends to out the label of every item whose box overlaps query, each once, in
   /// increasing order. out is cleared first. An inverted query (min > max) is empty.
@@ -50,7 +54,7 @@ class GridIndex {
   template <class Visit>
   void walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const;
 
-  std::size_t size() const { return boxes_.size(); }
+  std::size_t size() const { return size_; }
   double cell_size() const { return cell_size_; }
 
  private:
@@ -60,10 +64,8 @@ class GridIndex {
   /// Appends to out, for each item binned in q's cells, its label once if keep(entry) holds.
   template <class Keep>
   void visit_cells(const Aabb& q, std::vector<std::uint32_t>& out, Keep&& keep) const;
-  std::uint32_t label(std::uint32_t i) const { return labels_.empty() ? i : labels_[i]; }
 
-  std::vector<Aabb> boxes_;
-  std::vector<std::uint32_t> labels_;  // empty: item i is reported as i
+  std::size_t size_ = 0;  // items, binned or not
   double cell_size_ = 1.0;
   Vec2 origin_;
   std::int64_t nx_ = 0;
@@ -77,12 +79,17 @@ class GridIndex {
   };
   std::vector<std::uint32_t> cell_start_;  // CSR layout: cell c's entries are
   std::vector<Entry> entries_;             // entries_[cell_start_[c] .. cell_start_[c+1])
-  std::vector<std::uint32_t> overflow_;  // item indices, not labels
+  // An item too big (or not finite) to bin, visited by every query.
+  struct Overflow {
+    Aabb box;
+    std::uint32_t label;
+  };
+  std::vector<Overflow> overflow_;
 };
 
 template <class Visit>
 void GridIndex::walk_ray(Vec2 o, Vec2 u, double length, Visit&& visit) const {
-  for (const std::uint32_t i : overflow_) length = std::min(length, visit(label(i)));
+  for (const Overflow& item : overflow_) length = std::min(length, visit(item.label));
   if (nx_ == 0) return;
   // Only the part within the grid's box can meet an item.
   double t0 = 0.0;
