@@ -87,6 +87,9 @@ double grid_reach(Vec2 p, double range) {
 void World::query(Vec2 p, double range, double t, std::vector<ObstacleHit>& out) const {
   thread_local std::vector<std::uint32_t> statics;
   static_near(p, range, statics);
+  // A query from no neighbour list is likely cold: ask for every candidate's shape at once, so
+  // that their misses overlap rather than follow one another through the shapes' dispatch.
+  for (const std::uint32_t i : statics) __builtin_prefetch(&obstacles_[i]);
   query_among(p, range, t, statics, out);
 }
 
