@@ -150,6 +150,14 @@ bool Simulation::step() {
   // Outcomes and samples, each robot's own.
   const bool keep_scans = options_.scan_every != 0 && scenario_.sensor.model == SensorModel::Lidar;
   for_each_index(options_.executor, running.size(), [&](std::size_t k) {
+    // The agents lie in slot order, the trace in robot order: ask for a later robot's trace
+    // while this one's is written, so that its misses overlap (the trace is read and written
+    // nowhere else in this loop).
+    constexpr std::size_t kAhead = 8;
+    if (k + kAhead < running.size()) {
+      const auto* ahead = reinterpret_cast<const char*>(&trace_.robots[bodies_.robot_of(running[k + kAhead])]);
+      for (std::size_t line = 0; line < sizeof(RobotTrace); line += 64) __builtin_prefetch(ahead + line, 1);
+    }
     RobotAgent& a = agents_[running[k]];
     const std::uint32_t i = bodies_.robot_of(running[k]);
     record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
@@ -160,11 +168,23 @@ bool Simulation::step() {
     }
   });
   // Virtual obstacles join the trace and the board in robot order; the communication model
-  // then delivers what it can at t.
-  std::vector<Vec2> positions(agents_.size());
-  std::vector<std::uint8_t> in_world(agents_.size(), 0);
-  for (std::uint32_t i = 0; i < agents_.size(); ++i) {
-    if (!bodies_.in_world[slot_of_[i]]) continue;  // as at t: the index is rebuilt below
+  // then delivers what it can at t. Every robot's position and flag are gathered in slot order,
+  // as the agents lie; only the robots with something to publish are then visited in robot
+  // order (with memory 0, a few a tick).
+  const std::size_t n = agents_.size();
+  exchange_positions_.assign(n, Vec2{});
+  exchange_in_world_.assign(n, 0);
+  has_news_.assign(n, 0);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (!bodies_.in_world[s]) continue;  // as at t: the index is rebuilt below
+    const RobotAgent& a = agents_[s];
+    const std::uint32_t i = bodies_.robot_of(s);
+    exchange_positions_[i] = a.state.pose.position;
+    exchange_in_world_[i] = a.status == RobotStatus::Running ? 1 : 0;
+    has_news_[i] = !a.proposed.empty() || !a.mapped.empty() ? 1 : 0;
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!has_news_[i]) continue;
     RobotAgent& a = agents_[slot_of_[i]];
     record_virtual_obstacles(a, i, trace_, t_);
     board_->publish(a.proposed);
@@ -175,10 +195,8 @@ bool Simulation::step() {
     }
     board_->publish_map(a.mapped);
     a.mapped.clear();
-    positions[i] = a.state.pose.position;
-    in_world[i] = a.status == RobotStatus::Running ? 1 : 0;
   }
-  board_->exchange(t_, positions, in_world);
+  board_->exchange(t_, exchange_positions_, exchange_in_world_);
   rebuild_robot_index();
   return !done();
 }

@@ -70,6 +70,11 @@ class Simulation {
   RobotBodies bodies_;  // each robot's body at t, what the others sense; bodies_.running: the running robots
   std::array<Shape, 4> boundary_;   // 1 m deep slabs just outside the bounds, sensed as walls
   Trace trace_;
+  // Phase 2's exchange, by robot, kept from tick to tick: positions, in-world flags, and whether
+  // the robot has virtual obstacles or map cells to publish.
+  std::vector<Vec2> exchange_positions_;
+  std::vector<std::uint8_t> exchange_in_world_;
+  std::vector<std::uint8_t> has_news_;
   double t_ = 0.0;
   std::uint64_t tick_ = 0;
 };

@@ -22,7 +22,8 @@ class VirtualObstacleBoard {
   virtual ~VirtualObstacleBoard() = default;
 
   /// Phase 2: a robot's new virtual obstacles (item.robot names it). Its creator knows them
-  /// at once; the others when the communication model delivers them.
+  /// at once; the others when the communication model delivers them. The simulation calls it
+  /// (and publish_map) only for the robots that have something new, in robot order.
   virtual void publish(std::span<const VirtualObstacle> items) = 0;
 
   /// Phase 2, after every publish of the tick: delivers what the communication model allows at
