@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
+#include <vector>
 
 namespace forage {
 
@@ -24,22 +27,38 @@ std::uint64_t cell_key(std::int32_t ix, std::int32_t iy) {
 /// the robot off walls it passes, not so much that it swerves round every obstacle it senses.
 constexpr double kFieldRepulsion = 0.3;
 
-/// How far the body's centre can go from the robot along the unit direction dir, in strides of half a
-/// radius up to max, keeping keep from every sensed obstacle (other robots only when robots is set).
-double free_run(const Observation& obs, Vec2 dir, double max, double keep, bool robots) {
-  const Vec2 p = obs.pose.position;
-  // Only what may come within keep of the line needs testing.
-  thread_local std::vector<const SensedObstacle*> near;
+/// What may come within keep of a point within max of the robot: the sensed obstacles (other
+/// robots only when robots is set), nearest first (a NaN distance first of all, as nearest).
+void near_obstacles(const Observation& obs, double max, double keep, bool robots,
+                    std::vector<const SensedObstacle*>& near) {
   near.clear();
   for (const SensedObstacle& o : obs.obstacles) {
     if ((robots || o.kind != SensedKind::Robot) && may_come_within(o, max, keep)) near.push_back(&o);
   }
+  auto key = [](const SensedObstacle* o) {
+    const double d = o->surface.distance;
+    return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d;
+  };
+  std::sort(near.begin(), near.end(), [&](const SensedObstacle* x, const SensedObstacle* y) { return key(x) < key(y); });
+}
+
+/// How far the body's centre can go from the robot along the unit direction dir, in strides of
+/// half a radius up to max, keeping keep from every obstacle of near (near_obstacles(obs, max,
+/// keep, ...)). A point s from the robot is tested only against those that may come within keep
+/// of it (may_come_within(o, s, keep)): near's nearest ones, more of them as s grows. The others
+/// cannot stop the run there, so the answer is the one every obstacle's test would give.
+double free_run(const Observation& obs, std::span<const SensedObstacle* const> near, Vec2 dir, double max,
+                double keep) {
+  const Vec2 p = obs.pose.position;
   const double stride = 0.5 * obs.robot_radius;  // [m]
   double run = 0.0;
+  std::size_t live = 0;
   while (run + stride <= max) {
-    const Vec2 q = p + dir * (run + stride);
-    for (const SensedObstacle* o : near) {
-      if (surface_distance(*o, q) < keep) return run;
+    const double s = run + stride;
+    const Vec2 q = p + dir * s;
+    while (live < near.size() && may_come_within(*near[live], s, keep)) ++live;
+    for (std::size_t k = 0; k < live; ++k) {
+      if (surface_distance(*near[k], q) < keep) return run;
     }
     run += stride;
   }
@@ -239,9 +258,11 @@ Vec2 free_space_escape(const Observation& obs, double dis, double margin) {
   Vec2 best = p;
   double best_length = 0.0;
   double best_away = -2.0;
+  thread_local std::vector<const SensedObstacle*> near;
+  near_obstacles(obs, dis, keep, true, near);
   for (int k = 0; k < kDirections; ++k) {
     const Vec2 dir = from_angle(2.0 * 3.14159265358979323846 * k / kDirections);
-    const double length = free_run(obs, dir, dis, keep, true);
+    const double length = free_run(obs, near, dir, dis, keep);
     // The longest free ray; among equally long ones, the one that points most away from the
     // goal, the way the robot would have come.
     const double away = -dot(dir, to_goal);
@@ -384,8 +405,11 @@ double SwbfoPlanner::stopping_speed(const Observation& obs) const {
   // It looks three body diameters ahead and keeps a fifth of its radius; a tenth of its top
   // speed is always allowed, to creep past what stands close beside its heading.
   const Scale& s = context_.scale;
-  const double run =
-      free_run(obs, from_angle(obs.pose.yaw), 3.0 * s.body(), 1.2 * obs.robot_radius, false);
+  const double reach = 3.0 * s.body();
+  const double keep = 1.2 * obs.robot_radius;
+  thread_local std::vector<const SensedObstacle*> near;
+  near_obstacles(obs, reach, keep, false, near);
+  const double run = free_run(obs, near, from_angle(obs.pose.yaw), reach, keep);
   return std::max(0.1 * s.max_speed, std::sqrt(2.0 * s.max_accel * std::max(run - 0.5 * s.radius, 0.0)));
 }
 
