@@ -29,7 +29,7 @@ constexpr double kFieldRepulsion = 0.3;
 
 /// What may come within keep of a point within max of the robot: the sensed obstacles (other
 /// robots only when robots is set), nearest first (a NaN distance first of all, as nearest).
-void near_obstacles(const Observation& obs, double max, double keep, bool robots,
+void obstacles_near_run(const Observation& obs, double max, double keep, bool robots,
                     std::vector<const SensedObstacle*>& near) {
   near.clear();
   for (const SensedObstacle& o : obs.obstacles) {
@@ -39,14 +39,16 @@ void near_obstacles(const Observation& obs, double max, double keep, bool robots
     const double d = o->surface.distance;
     return std::isnan(d) ? -std::numeric_limits<double>::infinity() : d;
   };
-  std::sort(near.begin(), near.end(), [&](const SensedObstacle* x, const SensedObstacle* y) { return key(x) < key(y); });
+  std::sort(near.begin(), near.end(),
+            [&](const SensedObstacle* x, const SensedObstacle* y) { return key(x) < key(y); });
 }
 
 /// How far the body's centre can go from the robot along the unit direction dir, in strides of
-/// half a radius up to max, keeping keep from every obstacle of near (near_obstacles(obs, max,
-/// keep, ...)). A point s from the robot is tested only against those that may come within keep
-/// of it (may_come_within(o, s, keep)): near's nearest ones, more of them as s grows. The others
-/// cannot stop the run there, so the answer is the one every obstacle's test would give.
+/// half a radius up to max, keeping keep from every obstacle of near (as obstacles_near_run(obs,
+/// max, keep, ...) lists them). A point s from the robot is tested only against those that may
+/// come within keep of it (may_come_within(o, s, keep)): near's nearest ones, more of them as s
+/// grows. The others cannot stop the run there, so the answer is the one every obstacle's test
+/// would give.
 double free_run(const Observation& obs, std::span<const SensedObstacle* const> near, Vec2 dir, double max,
                 double keep) {
   const Vec2 p = obs.pose.position;
@@ -259,7 +261,7 @@ Vec2 free_space_escape(const Observation& obs, double dis, double margin) {
   double best_length = 0.0;
   double best_away = -2.0;
   thread_local std::vector<const SensedObstacle*> near;
-  near_obstacles(obs, dis, keep, true, near);
+  obstacles_near_run(obs, dis, keep, true, near);
   for (int k = 0; k < kDirections; ++k) {
     const Vec2 dir = from_angle(2.0 * 3.14159265358979323846 * k / kDirections);
     const double length = free_run(obs, near, dir, dis, keep);
@@ -408,7 +410,7 @@ double SwbfoPlanner::stopping_speed(const Observation& obs) const {
   const double reach = 3.0 * s.body();
   const double keep = 1.2 * obs.robot_radius;
   thread_local std::vector<const SensedObstacle*> near;
-  near_obstacles(obs, reach, keep, false, near);
+  obstacles_near_run(obs, reach, keep, false, near);
   const double run = free_run(obs, near, from_angle(obs.pose.yaw), reach, keep);
   return std::max(0.1 * s.max_speed, std::sqrt(2.0 * s.max_accel * std::max(run - 0.5 * s.radius, 0.0)));
 }

@@ -95,8 +95,10 @@ void GridIndex::assign(std::span<const Aabb> boxes, double cell_size, int max_ce
   // The cells an item is binned in; false when it goes to the overflow list instead.
   auto range_of = [&](const Aabb& b, CellRange& r) {
     if (!is_finite(b)) return false;
-    r = {clamp_cell(raw_cell(b.min.x, origin_.x, cell_size_), nx_), clamp_cell(raw_cell(b.max.x, origin_.x, cell_size_), nx_),
-         clamp_cell(raw_cell(b.min.y, origin_.y, cell_size_), ny_), clamp_cell(raw_cell(b.max.y, origin_.y, cell_size_), ny_)};
+    r = {clamp_cell(raw_cell(b.min.x, origin_.x, cell_size_), nx_),
+         clamp_cell(raw_cell(b.max.x, origin_.x, cell_size_), nx_),
+         clamp_cell(raw_cell(b.min.y, origin_.y, cell_size_), ny_),
+         clamp_cell(raw_cell(b.max.y, origin_.y, cell_size_), ny_)};
     return (r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1) <= max_cells_per_item;
   };
 
@@ -131,8 +133,8 @@ void GridIndex::assign(std::span<const Aabb> boxes, double cell_size, int max_ce
     // third of the query's time at 5,000 discs).
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy) {
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) {
-        entries_[--cell_start_[cell_key(cx, cy)]] = {b.min.x, b.min.y, b.max.x, b.max.y, label(i),
-                                                     static_cast<std::uint8_t>((cx == r.x0 ? 1 : 0) | (cy == r.y0 ? 2 : 0))};
+        const auto first = static_cast<std::uint8_t>((cx == r.x0 ? 1 : 0) | (cy == r.y0 ? 2 : 0));
+        entries_[--cell_start_[cell_key(cx, cy)]] = {b.min.x, b.min.y, b.max.x, b.max.y, label(i), first};
       }
     }
   }

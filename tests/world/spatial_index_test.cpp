@@ -106,7 +106,8 @@ TEST(GridIndex, MatchesBruteForceOverCellSizes) {
 // fresh one would: nothing of an earlier set (its cells, entries, overflow or extent) survives.
 TEST(GridIndex, AssignRebuildsInPlace) {
   GridIndex index;
-  const std::vector<std::pair<std::size_t, int>> sets = {{400, 64}, {40, 64}, {0, 64}, {300, 0}, {1200, 4}, {7, 64}, {400, 64}};
+  const std::vector<std::pair<std::size_t, int>> sets = {{400, 64}, {40, 64}, {0, 64}, {300, 0},
+                                                          {1200, 4}, {7, 64},  {400, 64}};
   std::uint64_t seed = 71;
   for (const auto& [n, max_cells] : sets) {
     const std::vector<Aabb> boxes = random_boxes(++seed, n);
