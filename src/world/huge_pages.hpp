@@ -14,10 +14,13 @@ namespace forage::detail {
 /// hint only: a no-op off Linux, for arrays under a few huge pages, or where the kernel says no.
 void advise_huge_pages(const void* p, std::size_t bytes);
 
-/// Gives v room for n elements and asks for huge pages before any is written (reserve() does not
-/// touch a fresh allocation), so that filling it faults them in.
+/// Gives v room for n elements, when it has less, and asks for huge pages for the fresh
+/// allocation before any of it is written (reserve() does not touch it), so that filling it
+/// faults them in. With room enough already, nothing: an array rebuilt in place each tick asks
+/// once.
 template <class T>
 void reserve_huge(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() >= n) return;
   v.reserve(n);
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }

@@ -106,7 +106,7 @@ void GridIndex::assign(std::span<const Aabb> boxes, double cell_size, int max_ce
   // the end of c's, and filling from the last item down makes it the start of c's, with each
   // cell's list in item order. (Rebuilt in place, the arrays keep their memory.)
   const std::size_t cells = static_cast<std::size_t>(nx_ * ny_);
-  if (cell_start_.capacity() < cells + 1) detail::reserve_huge(cell_start_, cells + 1);
+  detail::reserve_huge(cell_start_, cells + 1);
   cell_start_.assign(cells + 1, 0);
   CellRange r{};
   for (std::uint32_t i = 0; i < boxes.size(); ++i) {
@@ -123,7 +123,7 @@ void GridIndex::assign(std::span<const Aabb> boxes, double cell_size, int max_ce
   }
   const std::uint32_t total = cell_start_[cells - 1];
   cell_start_[cells] = total;
-  if (entries_.capacity() < total) detail::reserve_huge(entries_, total);
+  detail::reserve_huge(entries_, total);
   entries_.resize(total);
   for (std::uint32_t i = static_cast<std::uint32_t>(boxes.size()); i-- > 0;) {
     const Aabb& b = boxes[i];
