@@ -33,13 +33,20 @@ Scenario swarm_scenario(std::size_t robots, std::size_t discs, double side, std:
   s.name = "swarm-bench";
   s.bounds = {{0.0, 0.0}, {side, side}};
   s.obstacles = random_discs(discs, side, seed);
-  // The goal's Gaussian has a scale: its pull peaks at D = 1/sqrt(2 w_goal), 100 m with the
-  // defaults, and vanishes beyond a few times that. Goals here are 300-1000 m away, so the
-  // Gaussian is widened to peak at 500 m, and deepened to pull as hard at its peak as the
-  // default does at its own (h_goal * sqrt(w_goal) kept). memory 0 by default: the thesis's
-  // method, whose cost per tick BM_Swarm has tracked; BM_SwarmMemory runs memory 1.
+  // The goal's Gaussian has a scale: its pull peaks at D = 1/sqrt(2 w_goal), 100 diameters with
+  // the defaults, and vanishes beyond a few times that. Goals here are side/3 to side*sqrt(2)
+  // away, so the Gaussian is widened with the world to peak at side/2 (500 m in the 1 km world),
+  // and its depth h_goal grows with that width, which keeps h_goal * sqrt(w_goal), its pull at
+  // the peak. So a robot's task looks the same in every world at constant density, and the cost
+  // of a robot-step does not change with the side for that reason. (A fixed width, tuned to
+  // 1 km, left the goals of the 3.2 km world out of reach: its robots retreated four times as
+  // often.) memory 0 by default: the thesis's method, whose cost per tick BM_Swarm has
+  // tracked; BM_SwarmMemory runs memory 1.
   s.planner = PlannerConfig{.name = "swbfo",
-                            .params = {{"bacteria", 100}, {"w_goal", 2e-6}, {"h_goal", 50.0}, {"memory", memory}}};
+                            .params = {{"bacteria", 100},
+                                       {"w_goal", 2.0 / (side * side)},
+                                       {"h_goal", 0.05 * side},
+                                       {"memory", memory}}};
   s.sim.max_time = 4e4;  // no run here ends by time; within validate()'s 1e6 ticks
   const World world = make_world(s);
   std::mt19937_64 rng(seed + 1);

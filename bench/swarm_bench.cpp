@@ -100,7 +100,9 @@ BENCHMARK(BM_SwarmConstantDensity)->Arg(100000)->Iterations(10)->Unit(benchmark:
 // The same on one thread, timed by CPU time: the cost per robot-step of the implementation,
 // which a shared machine's load disturbs far less than wall-clock time on every core. The
 // cost exponent (time per tick against robots, at constant density) is read from these.
-// 10,000 robots at 5,000 discs a km^2, as BM_Swarm/10000/5000.
+// 10,000 robots at 5,000 discs a km^2, as BM_Swarm/10000/5000. Every size times the same ten
+// ticks, the 21st to the 30th: a tick costs more as a run goes on (at 10,000 robots, ticks 21-50
+// cost 6% more a robot-step than ticks 21-25), so different stretches would not compare.
 void BM_SwarmSerialConstantDensity(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 10000.0);
@@ -111,8 +113,12 @@ void BM_SwarmSerialConstantDensity(benchmark::State& state) {
       static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["side_m"] = side;
 }
-BENCHMARK(BM_SwarmSerialConstantDensity)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SwarmSerialConstantDensity)->Arg(100000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSerialConstantDensity)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace forage
