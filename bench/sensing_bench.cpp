@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "bench_worlds.hpp"
+#include "forage/generators/generators.hpp"
 #include "forage/sim/robot_step.hpp"
 
 namespace forage {
@@ -35,7 +35,7 @@ void BM_Sensing(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const double density = 0.005;  // discs per m^2: the swarm benchmark's 5,000 per km^2
   const double side = std::sqrt(static_cast<double>(n) / density);
-  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11));
+  const World world({{0.0, 0.0}, {side, side}}, random_discs(n, side, 11));
   std::mt19937_64 rng(3);
   time_queries(state, world, side, 15.0, rng);
   state.counters["obstacles"] = static_cast<double>(n);
@@ -49,7 +49,7 @@ void BM_SensingOnTheMove(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const double density = 0.005;
   const double side = std::sqrt(static_cast<double>(n) / density);
-  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11));
+  const World world({{0.0, 0.0}, {side, side}}, random_discs(n, side, 11));
   std::mt19937_64 rng(3);
   // 64 robots, each on a straight line from a random point, taking turns as in a swarm.
   std::vector<Vec2> at(64), heading(64);
@@ -82,7 +82,7 @@ void BM_LidarScan(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const double density = 0.005;  // as BM_Sensing
   const double side = std::sqrt(static_cast<double>(n) / density);
-  const World world({{0.0, 0.0}, {side, side}}, bench::random_discs(n, side, 11), 7.5);
+  const World world({{0.0, 0.0}, {side, side}}, random_discs(n, side, 11), 7.5);
   std::mt19937_64 rng(3);
   std::vector<Vec2> origins(256);
   for (Vec2& q : origins) {

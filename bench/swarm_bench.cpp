@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "bench_worlds.hpp"
+#include "forage/generators/generators.hpp"
 #include "forage/io/parallel_executor.hpp"
 #include "forage/sim/simulation.hpp"
 
@@ -40,7 +40,7 @@ void BM_Swarm(benchmark::State& state) {
   // ten times the area of BM_Swarm/10000/5000.
   const double side = 1000.0 * std::sqrt(static_cast<double>(discs) / 5000.0);
   const auto executor = io::make_parallel_executor(0);
-  Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr,
+  Simulation sim(swarm_world(5, robots, discs, side), nullptr,
                  {.executor = executor.get(), .record_every = 0});
   const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
@@ -66,7 +66,7 @@ BENCHMARK(BM_Swarm)->Args({100000, 50000})->Iterations(10)->Unit(benchmark::kMil
 void BM_SwarmMemory(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   const auto executor = io::make_parallel_executor(0);
-  Simulation sim(bench::swarm_scenario(robots, 5000, 1000.0, 5, 1.0), nullptr,
+  Simulation sim(swarm_world(5, robots, 5000, 1000.0, 1.0), nullptr,
                  {.executor = executor.get(), .record_every = 0});
   const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
@@ -89,7 +89,7 @@ void BM_SwarmConstantDensity(benchmark::State& state) {
   const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 1000.0);
   const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
   const auto executor = io::make_parallel_executor(0);
-  Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr, {.executor = executor.get(), .record_every = 0});
+  Simulation sim(swarm_world(5, robots, discs, side), nullptr, {.executor = executor.get(), .record_every = 0});
   const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["robot_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["side_m"] = side;
@@ -107,7 +107,7 @@ void BM_SwarmSerialConstantDensity(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
   const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 10000.0);
   const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
-  Simulation sim(bench::swarm_scenario(robots, discs, side, 5), nullptr, {.executor = nullptr, .record_every = 0});
+  Simulation sim(swarm_world(5, robots, discs, side), nullptr, {.executor = nullptr, .record_every = 0});
   const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["cpu_us_per_robot_step"] = benchmark::Counter(
       static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

@@ -38,8 +38,14 @@ int generate(const GenerateArgs& a, bool size_given) {
   }
   io::require_writable_file(a.out);
   io::write_file_atomic(a.out, io::scenario_yaml(s));
-  fmt::print("{}: {} obstacles, optimal length {:.1f} m -> {}\n", s.name, s.obstacles.size(),
-             optimal_length(s, 0).value_or(0.0), a.out);
+  if (kind == GeneratorKind::Swarm) {
+    // Many robots, one world: the first robot's optimal way would say little, slowly.
+    fmt::print("{}: {} robots, {} obstacles in {:.0f} m x {:.0f} m -> {}\n", s.name, s.robots.size(),
+               s.obstacles.size(), s.bounds.max.x - s.bounds.min.x, s.bounds.max.y - s.bounds.min.y, a.out);
+  } else {
+    fmt::print("{}: {} obstacles, optimal length {:.1f} m -> {}\n", s.name, s.obstacles.size(),
+               optimal_length(s, 0).value_or(0.0), a.out);
+  }
   return kExitOk;
 }
 
@@ -48,13 +54,14 @@ int generate(const GenerateArgs& a, bool size_given) {
 Action add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random, solvable scenario");
-  cmd->add_option("kind", a->kind, "forest | traps | maze | rooms")
+  cmd->add_option("kind", a->kind, "forest | traps | maze | rooms | swarm")
       ->required()
-      ->check(CLI::IsMember({"forest", "traps", "maze", "rooms"}));
+      ->check(CLI::IsMember({"forest", "traps", "maze", "rooms", "swarm"}));
   cmd->add_option("--seed", a->seed, "Random seed")->required()->check(seed_validator());
   cmd->add_option("--size", a->size,
-                  fmt::format("forest: discs (default {}), traps: pockets (default {}), maze: cells per side (default {})",
-                              kDefaultForestSize, kDefaultTrapsSize, kDefaultMazeSize));
+                  fmt::format("forest: discs (default {}), traps: pockets (default {}), maze: cells per side (default {}), "
+                              "swarm: robots, 100 to {} (default {})",
+                              kDefaultForestSize, kDefaultTrapsSize, kDefaultMazeSize, kMaxSwarmRobots, kDefaultSwarmSize));
   cmd->add_option("--scale", a->scale, "rooms: the length unit S [m], 0.01 to 100 (default 1; robot radius 0.2 S)");
   cmd->add_option("--out", a->out, "Scenario file to write (YAML)")->required();
   return [cmd, a]() { return *cmd ? generate(*a, cmd->count("--size") > 0) : -1; };

@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -101,12 +102,14 @@ std::string_view to_string(GeneratorKind kind) {
     case GeneratorKind::Traps: return "traps";
     case GeneratorKind::Maze: return "maze";
     case GeneratorKind::Rooms: return "rooms";
+    case GeneratorKind::Swarm: return "swarm";
   }
   return "unknown";
 }
 
 std::optional<GeneratorKind> generator_from_string(std::string_view name) {
-  for (GeneratorKind k : {GeneratorKind::Forest, GeneratorKind::Traps, GeneratorKind::Maze, GeneratorKind::Rooms}) {
+  for (GeneratorKind k : {GeneratorKind::Forest, GeneratorKind::Traps, GeneratorKind::Maze, GeneratorKind::Rooms,
+                          GeneratorKind::Swarm}) {
     if (to_string(k) == name) return k;
   }
   return std::nullopt;
@@ -331,12 +334,109 @@ Scenario generate_rooms(std::uint64_t seed, double scale) {
   });
 }
 
+std::vector<Obstacle> random_discs(std::size_t n, double side, std::uint64_t seed) {
+  Random rng(seed);
+  std::vector<Obstacle> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = rng.uniform(0.0, side);
+    const double y = rng.uniform(0.0, side);
+    out.push_back({Circle{{x, y}, rng.uniform(1.0, 4.0)}, {}});
+  }
+  return out;
+}
+
+Scenario swarm_world(std::uint64_t seed, std::size_t robots, std::size_t discs, double side, double memory) {
+  if (!(side >= 20.0 && side <= kMaxCoordinate)) {
+    throw InputError("side", "swarm side must be in [20, " + std::to_string(kMaxCoordinate) + "] m, got " +
+                                 std::to_string(side));
+  }
+  if (robots > kMaxSwarmRobots || discs > kMaxSwarmRobots) {
+    throw InputError("size", "swarm robots and discs must be at most " + std::to_string(kMaxSwarmRobots) + ", got " +
+                                 std::to_string(robots) + " and " + std::to_string(discs));
+  }
+  Scenario s;
+  s.name = "swarm";
+  s.bounds = {{0.0, 0.0}, {side, side}};
+  s.obstacles = random_discs(discs, side, seed);
+  // The goal's Gaussian has a scale: its pull peaks at D = 1/sqrt(2 w_goal), 100 diameters with
+  // the defaults, and vanishes beyond a few times that. Goals here are side/3 to side*sqrt(2)
+  // away, so the Gaussian is widened with the world to peak at side/2 (500 m in the 1 km world),
+  // and its depth grows with that width, which keeps h_goal * sqrt(w_goal), its pull at the
+  // peak, at the defaults' (10 * sqrt(5e-5) for this 1 m body). So a robot's task looks the same
+  // in every world at constant density. (A fixed width, tuned to 1 km, left the goals of the
+  // 3.2 km world out of reach: its robots retreated four times as often.)
+  s.planner = PlannerConfig{.name = "swbfo",
+                            .params = {{"bacteria", 100},
+                                       {"w_goal", 2.0 / (side * side)},
+                                       {"h_goal", 0.05 * side},
+                                       {"memory", memory}}};
+  const World world = make_world(s);
+  Random rng(seed + 1);
+  // Bounded: a world too dense to hold the robots fails rather than hangs.
+  constexpr int kMaxPointDraws = 1000000;
+  int draws = 0;
+  auto free_point = [&](double margin) {
+    while (draws++ < kMaxPointDraws) {
+      const double x = rng.uniform(5.0, side - 5.0);
+      const Vec2 p{x, rng.uniform(5.0, side - 5.0)};
+      if (world.clearance(p, margin, 0.0) >= margin) return p;
+    }
+    throw std::runtime_error("swarm generator: no free point in " + std::to_string(kMaxPointDraws) +
+                             " draws for seed " + std::to_string(seed));
+  };
+  // Starts already taken, by 4 m cell, so that each new one is checked against its neighbours only.
+  std::unordered_map<std::int64_t, std::vector<Vec2>> taken;
+  auto cell_of = [](Vec2 p, int dx, int dy) {
+    return (static_cast<std::int64_t>(std::floor(p.x / 4.0)) + dx) * 1000003 +
+           static_cast<std::int64_t>(std::floor(p.y / 4.0)) + dy;
+  };
+  double longest = 0.0;
+  for (std::size_t i = 0; i < robots; ++i) {
+    draws = 0;
+    Vec2 start;
+    bool clear = false;
+    while (!clear) {
+      start = free_point(2.0);
+      clear = true;
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          const auto it = taken.find(cell_of(start, dx, dy));
+          if (it == taken.end()) continue;
+          for (Vec2 q : it->second) clear = clear && distance(q, start) > 3.0;
+        }
+      }
+    }
+    taken[cell_of(start, 0, 0)].push_back(start);
+    draws = 0;
+    Vec2 goal = free_point(3.0);
+    while (distance(goal, start) < side / 3.0) goal = free_point(3.0);
+    longest = std::max(longest, distance(goal, start));
+    s.robots.push_back({.name = "r" + std::to_string(i), .start = start, .goal = goal});
+  }
+  s.sim.max_time = std::max(s.sim.dt, 3.0 * longest / s.robot.max_wheel_speed);
+  validate(s);
+  return s;
+}
+
+Scenario generate_swarm(std::uint64_t seed, int size) {
+  require_size(size, 100, static_cast<int>(kMaxSwarmRobots), "swarm");
+  const double side = 1000.0 * std::sqrt(static_cast<double>(size) / 10000.0);
+  Scenario s = swarm_world(seed, static_cast<std::size_t>(size), static_cast<std::size_t>(size) / 2, side);
+  s.name = scenario_name("swarm", seed, size, kDefaultSwarmSize);
+  s.description = "Generated: forage generate swarm --seed " + std::to_string(seed) + " --size " +
+                  std::to_string(size) + ". The swarm benchmark's world: " + std::to_string(size) +
+                  " robots among random discs of radius 1-4 m, 5,000 a km^2, each goal at least a third of the side away.";
+  return s;
+}
+
 Scenario generate(GeneratorKind kind, std::uint64_t seed, std::optional<int> size) {
   switch (kind) {
     case GeneratorKind::Forest: return generate_forest(seed, size.value_or(kDefaultForestSize));
     case GeneratorKind::Traps: return generate_traps(seed, size.value_or(kDefaultTrapsSize));
     case GeneratorKind::Maze: return generate_maze(seed, size.value_or(kDefaultMazeSize));
     case GeneratorKind::Rooms: return generate_rooms(seed);
+    case GeneratorKind::Swarm: return generate_swarm(seed, size.value_or(kDefaultSwarmSize));
   }
   throw std::logic_error("unknown generator kind");
 }

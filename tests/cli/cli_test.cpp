@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "forage/generators/generators.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/scenario_writer.hpp"
 #include "forage/io/provenance.hpp"
 #include "forage/planning/registry.hpp"
 #include "test_support.hpp"
@@ -140,6 +142,24 @@ TEST(Cli, BadFlagsExitTwoWithOneLine) {
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     EXPECT_EQ(count_lines(r.out), 1) << args << ": " << r.out;
   }
+}
+
+// forage generate swarm writes the swarm benchmark's world as a file: the generator's, byte for
+// byte, and a size out of range is one line and status 2.
+TEST(Cli, GenerateSwarmWritesTheBenchmarksWorld) {
+  const auto dir = test::temp_dir("generate-swarm");
+  const std::string file = (dir / "swarm.yaml").string();
+  const auto r = test::run_command(kForage + " generate swarm --seed 5 --size 100 --out " + file);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "swarm-5-size100: 100 robots, 50 obstacles in 100 m x 100 m -> " + file + "\n");
+  EXPECT_EQ(slurp(file), io::scenario_yaml(generate_swarm(5, 100)));
+  for (const char* bad : {"--size 99", "--size 100001", "--size x"}) {
+    const auto b = test::run_command(kForage + " generate swarm --seed 5 " + bad + " --out " + (dir / "b.yaml").string());
+    EXPECT_EQ(b.status, 2) << bad << ": " << b.out;
+    EXPECT_EQ(count_lines(b.out), 1) << bad << ": " << b.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.yaml")) << bad;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "forage/io/scenario_writer.hpp"
 #include "forage/metrics/optimal_path.hpp"
@@ -114,6 +116,73 @@ TEST(Generators, RoomsScaleEverythingWithTheirScale) {
   }
   EXPECT_THROW(generate_rooms(1, 0.0), InputError);
   EXPECT_THROW(generate_rooms(1, 1000.0), InputError);
+}
+
+// The swarm benchmark's world, as a file anyone can run or hand to another simulator: at the
+// benchmark's density for every size, with the spacing and clearances the benchmark promises
+// (checked by brute force), and read back bit for bit.
+TEST(Generators, SwarmIsTheBenchmarksWorldAtEverySize) {
+  for (const int size : {100, 1000}) {
+    for (const std::uint64_t seed : {5u, 6u}) {
+      const Scenario s = generate_swarm(seed, size);
+      const std::string what = s.name;
+      EXPECT_EQ(s.name, "swarm-" + std::to_string(seed) + "-size" + std::to_string(size));
+      EXPECT_NO_THROW(validate(s)) << what;
+      const double side = 1000.0 * std::sqrt(size / 10000.0);
+      EXPECT_DOUBLE_EQ(s.bounds.max.x, side) << what;
+      ASSERT_EQ(s.robots.size(), static_cast<std::size_t>(size)) << what;
+      ASSERT_EQ(s.obstacles.size(), static_cast<std::size_t>(size / 2)) << what;
+      EXPECT_EQ(s.planner.name, "swbfo") << what;
+      double longest = 0.0;
+      for (std::size_t i = 0; i < s.robots.size(); ++i) {
+        const Vec2 a = s.robots[i].start, g = s.goal_of(i);
+        for (Vec2 p : {a, g}) {
+          EXPECT_TRUE(p.x >= 5.0 && p.y >= 5.0 && p.x <= side - 5.0 && p.y <= side - 5.0) << what << " r" << i;
+        }
+        EXPECT_GE(distance(a, g), side / 3.0) << what << " r" << i;
+        longest = std::max(longest, distance(a, g));
+        for (std::size_t j = 0; j < i; ++j) EXPECT_GT(distance(a, s.robots[j].start), 3.0) << what << " r" << i;
+        for (const Obstacle& o : s.obstacles) {
+          EXPECT_GE(signed_distance(o.shape, a), 2.0) << what << " r" << i;
+          EXPECT_GE(signed_distance(o.shape, g), 3.0) << what << " r" << i;
+        }
+      }
+      for (const Obstacle& o : s.obstacles) {
+        const auto& c = std::get<Circle>(o.shape);
+        EXPECT_TRUE(c.radius >= 1.0 && c.radius < 4.0) << what;
+        EXPECT_TRUE(c.center.x >= 0.0 && c.center.x < side && c.center.y >= 0.0 && c.center.y < side) << what;
+      }
+      EXPECT_DOUBLE_EQ(s.sim.max_time, 3.0 * longest / s.robot.max_wheel_speed) << what;
+      // The goal's Gaussian peaks at half the side: D = 1 / sqrt(2 w_goal).
+      for (const auto& [key, value] : s.planner.params) {
+        if (key == "w_goal") {
+          EXPECT_NEAR(1.0 / std::sqrt(2.0 * value), side / 2.0, 1e-9 * side) << what;
+        }
+      }
+      // The file reads back as exactly this world: coordinates are not rounded.
+      const std::string text = io::scenario_yaml(s);
+      const Scenario back = io::parse_scenario(text, what);
+      EXPECT_EQ(io::scenario_yaml(back), text) << what;
+      ASSERT_EQ(back.robots.size(), s.robots.size());
+      for (std::size_t i = 0; i < s.robots.size(); ++i) {
+        EXPECT_EQ(back.robots[i].start.x, s.robots[i].start.x) << what;
+        EXPECT_EQ(back.goal_of(i).y, s.goal_of(i).y) << what;
+      }
+    }
+  }
+  EXPECT_EQ(io::scenario_yaml(generate_swarm(5, 100)), io::scenario_yaml(generate_swarm(5, 100)));
+  EXPECT_NE(io::scenario_yaml(generate_swarm(5, 100)), io::scenario_yaml(generate_swarm(6, 100)));
+  // The default is the headline benchmark's 10,000 robots in 1 km^2.
+  const Scenario headline = generate(GeneratorKind::Swarm, 5);
+  EXPECT_EQ(headline.name, "swarm-5");
+  EXPECT_EQ(headline.robots.size(), 10000u);
+  EXPECT_EQ(headline.obstacles.size(), 5000u);
+  EXPECT_THROW(generate_swarm(1, 99), InputError);
+  EXPECT_THROW(generate_swarm(1, 100001), InputError);
+  EXPECT_THROW(swarm_world(1, 10, 10, 19.0), InputError);
+  EXPECT_THROW(swarm_world(1, 10, 10, std::nan("")), InputError);
+  // Too small to hold its robots 3 m apart: it fails rather than searching for ever.
+  EXPECT_THROW(swarm_world(1, 100, 0, 20.0), std::runtime_error);
 }
 
 }  // namespace

@@ -8,19 +8,22 @@
 // is taken; the number of draws is bounded.
 //
 // One robot, r1, with the default body, sensor and simulation; no planner section, so the
-// default planner (or a bench's) applies.
+// default planner (or a bench's) applies. The exception is swarm, the swarm benchmark's world,
+// which has many robots and a planner section, keeps its coordinates unrounded and is not
+// checked for solvability (see generate_swarm).
 
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "forage/world/scenario.hpp"
 
 namespace forage {
 
-enum class GeneratorKind : std::uint8_t { Forest, Traps, Maze, Rooms };
+enum class GeneratorKind : std::uint8_t { Forest, Traps, Maze, Rooms, Swarm };
 
-/// "forest", "traps", "maze", "rooms".
+/// "forest", "traps", "maze", "rooms", "swarm".
 std::string_view to_string(GeneratorKind kind);
 std::optional<GeneratorKind> generator_from_string(std::string_view name);
 
@@ -51,6 +54,37 @@ Scenario generate_maze(std::uint64_t seed, int size = kDefaultMazeSize);
 /// Named rooms-s<S>-<seed> ("rooms-s1-7"), so each scale is a suite of its own.
 inline constexpr double kDefaultRoomsScale = 1.0;
 Scenario generate_rooms(std::uint64_t seed, double scale = kDefaultRoomsScale);
+
+/// n discs of radius uniform in [1, 4] m, their centres uniform in [0, side]^2, drawn in order
+/// (x, y, radius) from std::mt19937_64(seed): overlapping as they fall. The sensing benchmarks'
+/// worlds, and the swarm's.
+std::vector<Obstacle> random_discs(std::size_t n, double side, std::uint64_t seed);
+
+/// The swarm benchmark's world (bench/swarm_bench.cpp; docs/PERFORMANCE.md, "the workload"):
+/// a side x side square [m] (side >= 20) of `discs` random_discs(discs, side, seed) and `robots`
+/// robots with the default body and sensor. Each start is at least 3 m from every other and 2 m
+/// clear of every disc; each goal 3 m clear of every disc and at least side/3 from its start; all
+/// drawn uniformly, 5 m or more inside the bounds, from std::mt19937_64(seed + 1). The planner is
+/// swbfo with 100 bacteria, `memory` as given, and the goal's Gaussian widened with the world to
+/// peak at side/2 (w_goal = 2 / side^2), its depth h_goal = side / 20 keeping its pull at the
+/// peak, which goes as h_goal * sqrt(w_goal), at the defaults' for this body. sim.max_time
+/// is the time to drive three times the longest start-to-goal line at top speed. Throws
+/// InputError when side < 20 or either count exceeds kMaxSwarmRobots, and std::runtime_error
+/// when no free point turns up in 10^6 draws (a world so dense it cannot hold the robots).
+/// Not checked for solvability: discs fall where they fall, so a pocket enclosed by overlapping
+/// discs may hold a start or a goal (about 11% of the ground is covered at the benchmark's
+/// density). Coordinates are not rounded, so the file `forage generate swarm` writes reads back
+/// as exactly this world.
+inline constexpr std::size_t kMaxSwarmRobots = 100000;
+Scenario swarm_world(std::uint64_t seed, std::size_t robots, std::size_t discs, double side, double memory = 0.0);
+
+/// swarm: size = robots, 100 to 100,000 (default 10,000), at the swarm benchmark's constant
+/// density: swarm_world with size / 2 discs in a square of side 1 km * sqrt(size / 10,000)
+/// (10,000 robots and 5,000 discs per km^2), memory 0. Seed 5 is the benchmark's:
+/// `forage generate swarm --seed 5` is BM_Swarm/10000/5000's world and robots, and size 100,000
+/// is BM_Swarm/100000/50000's.
+inline constexpr int kDefaultSwarmSize = 10000;
+Scenario generate_swarm(std::uint64_t seed, int size = kDefaultSwarmSize);
 
 /// The generator of kind, with its default size when size is none. Throws InputError (field
 /// "size") when size is out of its range.
