@@ -5,6 +5,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -25,6 +26,7 @@ struct RunOptions {
   ScenarioOverrides overrides;
   std::string out;
   std::string scan;  ///< --scan ROBOT: the map shows its last scan
+  std::optional<std::size_t> record_every;  ///< --record-every N; none = default_record_every()
 };
 
 /// A scan kept every half second of the run (up to ten robots): the viewer plays them and the map
@@ -62,7 +64,10 @@ int run(const RunOptions& opt) {
   // the run's length and not with the swarm: at most 20 scans a second of the run in all.
   const std::size_t tens = (scenario.robots.size() + 9) / 10;
   const auto scan_every = tens * static_cast<std::size_t>(std::max(1.0, std::round(kScanPeriod / scenario.sim.dt)));
-  Simulation sim(scenario, nullptr, {.scan_every = lidar ? scan_every : 0});
+  // Every tick, unless the swarm is so large that its trace would pass the budget (or the
+  // command line says otherwise): a trajectory.csv then keeps every n-th tick.
+  const std::size_t record_every = opt.record_every.value_or(default_record_every(scenario));
+  Simulation sim(scenario, nullptr, {.record_every = record_every, .scan_every = lidar ? scan_every : 0});
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
   // What each robot with a memory believed at the end: forage plot --memory draws it.
@@ -122,6 +127,11 @@ Action add_run_command(CLI::App& app) {
   add_override_options(cmd, opt->overrides);
   cmd->add_option("--out", opt->out, "Output directory (default out/<scenario name>)");
   cmd->add_option("--scan", opt->scan, "ROBOT: the map shows that robot's last lidar scan (lidar runs)");
+  cmd->add_option("--record-every", opt->record_every,
+                  fmt::format("N: keep every N-th tick in trajectory.csv, 0 = only each robot's start and end "
+                              "(default 1, or what keeps a large swarm within {} samples)",
+                              kDefaultMaxSamples))
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1000000000}));
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

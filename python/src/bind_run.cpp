@@ -65,7 +65,7 @@ RunResult run(const Scenario& scenario, const std::string& planner, std::optiona
   r.started = monotonic_seconds();
   const double cpu0 = thread_cpu_seconds();
   {
-    Simulation sim(r.scenario);
+    Simulation sim(r.scenario, nullptr, {.record_every = default_record_every(r.scenario)});
     r.trace = sim.run();
   }
   r.summary = summarize(r.scenario, r.trace, thread_cpu_seconds() - cpu0);

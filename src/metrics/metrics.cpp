@@ -56,11 +56,19 @@ std::vector<Violation> check_physical_validity(const Scenario& scenario, const W
       if (clearance < -tolerance) report(r, s.t, "body overlaps an obstacle by " + std::to_string(-clearance) + " m");
       if (k == 0) continue;
       const Sample& prev = r.samples[k - 1];
+      // A trace recorded every few ticks (SimOptions::record_every) bounds a gap of n ticks by n
+      // steps; only one tick's chord is an arc's, with no slip along its mid heading.
+      const double ticks = std::max(1.0, std::round((s.t - prev.t) / trace.dt));
       const Vec2 d = p - prev.pose.position;
       const double step = norm(d);
       const double dyaw = wrap_angle(s.pose.yaw - prev.pose.yaw);
-      if (step > max_step + tolerance) report(r, s.t, "step of " + std::to_string(step) + " m exceeds max_wheel_speed*dt");
-      if (std::abs(dyaw) > max_turn + tolerance) report(r, s.t, "turn of " + std::to_string(dyaw) + " rad exceeds the limit");
+      if (step > ticks * max_step + tolerance) {
+        report(r, s.t, "step of " + std::to_string(step) + " m exceeds max_wheel_speed*dt");
+      }
+      if (std::abs(dyaw) > ticks * max_turn + tolerance) {
+        report(r, s.t, "turn of " + std::to_string(dyaw) + " rad exceeds the limit");
+      }
+      if (ticks > 1.0) continue;
       const double slip = cross(from_angle(prev.pose.yaw + 0.5 * dyaw), d);
       if (std::abs(slip) > tolerance) report(r, s.t, "sideways slip of " + std::to_string(slip) + " m");
     }

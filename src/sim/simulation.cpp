@@ -66,6 +66,15 @@ std::vector<std::uint32_t> slots_by_start(const Scenario& scenario) {
 
 }  // namespace
 
+std::size_t default_record_every(const Scenario& scenario, std::size_t max_samples) {
+  // A robot keeps its start, its end, and a sample every `every` ticks between.
+  const double robots = static_cast<double>(std::max<std::size_t>(1, scenario.robots.size()));
+  const double ticks = std::ceil(scenario.sim.max_time / scenario.sim.dt);
+  const double room = static_cast<double>(max_samples) / robots - 2.0;
+  if (!(room >= 1.0)) return 0;
+  return static_cast<std::size_t>(std::max(1.0, std::ceil(ticks / room)));
+}
+
 Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> board, SimOptions options)
     : scenario_(std::move(scenario)), world_(make_world(scenario_)), board_(std::move(board)), options_(options) {
   if (!board_) board_ = std::make_unique<LocalBoard>(scenario_.swarm, scenario_.robots.size());

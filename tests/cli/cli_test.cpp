@@ -162,6 +162,27 @@ TEST(Cli, GenerateSwarmWritesTheBenchmarksWorld) {
   std::filesystem::remove_all(dir);
 }
 
+// --record-every thins trajectory.csv and nothing else: the summary counts every tick.
+TEST(Cli, RecordEveryThinsTheTrajectoryOnly) {
+  const auto dir = test::temp_dir("record-every");
+  const std::string run = kForage + " run " + thesis_file("s1-one-static") + " --planner apf --out ";
+  ASSERT_EQ(test::run_command(run + (dir / "all").string()).status, 0);
+  ASSERT_EQ(test::run_command(run + (dir / "thin").string() + " --record-every 10").status, 0);
+  const int all = count_lines(slurp(dir / "all" / "trajectory.csv"));
+  const int thin = count_lines(slurp(dir / "thin" / "trajectory.csv"));
+  EXPECT_GT(all, 100);
+  EXPECT_NEAR(thin, all / 10, 3) << all << " rows against " << thin;
+  const auto a = nlohmann::json::parse(slurp(dir / "all" / "summary.json"));
+  const auto b = nlohmann::json::parse(slurp(dir / "thin" / "summary.json"));
+  EXPECT_EQ(a["robots"], b["robots"]);
+  for (const char* bad : {"-1", "x", "''"}) {
+    const auto r = test::run_command(run + (dir / "bad").string() + " --record-every " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_EQ(count_lines(r.out), 1) << bad << ": " << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, HelpExitsZero) {
   const auto r = test::run_command(kForage + " --help");
   EXPECT_EQ(r.status, 0);

@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "forage/generators/generators.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/metrics/metrics.hpp"
 #include "test_support.hpp"
@@ -99,6 +100,37 @@ TEST(Simulation, SummaryAgreesWithTheSamples) {
   EXPECT_EQ(sum.robots[0].status == RobotStatus::Reached,
             distance(samples.back().pose.position, t.robots[0].goal) <= s.goal_tolerance());
   EXPECT_GT(sum.robots[0].min_clearance, 0.0);
+}
+
+// A large swarm's trace is kept within a budget, so that forage run cannot fill the memory: every
+// tick for every shipped scenario, fewer for a swarm, and a sparse trace is still one the body
+// could drive, checked against the limits of the ticks between its samples.
+TEST(Simulation, DefaultRecordEveryKeepsATraceWithinItsBudget) {
+  EXPECT_EQ(default_record_every(io::load_scenario(test::source_dir() / "scenarios" / "maps" / "warehouse-fleet.yaml")), 1u);
+  EXPECT_EQ(default_record_every(test::thesis("swarm-sharing")), 1u);
+  const Scenario big = generate_swarm(5, 10000);
+  EXPECT_EQ(default_record_every(big), 97u);  // 10,000 robots for 38,591 ticks in 4 M samples
+  EXPECT_EQ(default_record_every(big, 20000), 0u);  // not even the ends: only those
+  // A budget of 600 samples for swarm-sharing's 6 robots and 12,000 ticks: 98 samples a robot
+  // besides its start and end, every 123rd tick.
+  const Scenario s = test::with_planner(test::thesis("swarm-sharing"), "swbfo", 1);
+  const std::size_t every = default_record_every(s, 600);
+  EXPECT_EQ(every, 123u);
+  Simulation full(s);
+  Simulation thin(s, nullptr, {.record_every = every});
+  const Trace& a = full.run();
+  const Trace& b = thin.run();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < b.robots.size(); ++i) {
+    kept += b.robots[i].samples.size();
+    // The counts are over every tick, recorded or not.
+    EXPECT_EQ(b.robots[i].path_length, a.robots[i].path_length);
+    EXPECT_EQ(b.robots[i].samples.back().pose.position, a.robots[i].samples.back().pose.position);
+  }
+  EXPECT_LE(kept, 600u);
+  EXPECT_TRUE(check_physical_validity(s, make_world(s), a).empty());
+  const auto v = check_physical_validity(s, make_world(s), b);
+  EXPECT_TRUE(v.empty()) << v.front().robot << " at " << v.front().t << ": " << v.front().what;
 }
 
 TEST(PhysicalValidity, FlagsAnImpossibleTrace) {

@@ -57,6 +57,8 @@ struct Violation {
 /// every sample inside the bounds and clear of every true obstacle at its time, no step longer
 /// than max_wheel_speed*dt, no sideways slip (each step's chord along the mid-step heading, as
 /// an arc of the kinematic model gives), and turn rate within 2*max_wheel_speed/wheel_base.
+/// A trace kept every n ticks (SimOptions::record_every) is held to n times those limits between
+/// its samples, and to no slip only where they are one tick apart.
 /// tolerance [m] absorbs rounding (1e-9 for an in-memory trace; about 1e-5 for one read back
 /// from the CSV's 6 decimals). Returns at most max_violations findings, in time order per robot.
 std::vector<Violation> check_physical_validity(const Scenario& scenario, const World& world, const Trace& trace,

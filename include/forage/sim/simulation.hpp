@@ -32,6 +32,17 @@ struct SimOptions {
   std::size_t scan_every = 0;
 };
 
+/// The samples default_record_every() keeps a run's trace within: 4 million, 256 MB of samples
+/// (64 bytes each) and a trajectory.csv of about 250 MB.
+inline constexpr std::size_t kDefaultMaxSamples = 4000000;
+
+/// The least SimOptions::record_every that keeps the scenario's trace within max_samples,
+/// counting every robot running until sim.max_time: 1, every tick, for all but a large swarm
+/// (the largest shipped scenario, warehouse-fleet, would keep 240,000), more for one (10,000
+/// robots for 1,930 s: every 97th tick), and 0, the start and end alone, when even those fill
+/// the budget. What forage run, forage bench and the Python run() record, unless told otherwise.
+std::size_t default_record_every(const Scenario& scenario, std::size_t max_samples = kDefaultMaxSamples);
+
 class Simulation {
  public:
   /// scenario must be validated (validate()); the simulation keeps a copy. board: where the
