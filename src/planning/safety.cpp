@@ -34,11 +34,28 @@ int brake_ticks(const Scale& scale) {
 }
 
 /// Lowers least to the body's clearance at t from each of the near obstacles, each moved on at
-/// its velocity (in the obstacle's frame at the observation).
-void lower_to_clearance(const Observation& obs, const std::vector<const SensedObstacle*>& near,
+/// its velocity (in the obstacle's frame at the observation). Another robot may brake at any
+/// moment, as this one may: it is taken to be anywhere between where braking as hard as the
+/// body can (scale.max_accel) from now would stop it and where its velocity would take it.
+/// Without that, a robot that drove on behind another, or beside one turning away, judged its own
+/// braking safe against the other's moving on, and met it when the other braked (two robots of
+/// a dense swarm did).
+void lower_to_clearance(const Observation& obs, const Scale& scale, const std::vector<const SensedObstacle*>& near,
                         const DiffDriveState& state, double t, double& least) {
+  const Vec2 p = state.pose.position;
   for (const SensedObstacle* o : near) {
-    least = std::min(least, surface_distance(*o, state.pose.position - o->velocity * t) - obs.robot_radius);
+    const Vec2 on = o->velocity * t;
+    double c = 0.0;
+    if (o->kind == SensedKind::Robot && (o->velocity.x != 0.0 || o->velocity.y != 0.0)) {
+      // Braking at a from speed v covers v tb - a tb^2 / 2 in tb = min(t, v / a).
+      const double v = norm(o->velocity);
+      const double tb = std::min(t, v / scale.max_accel);
+      const Vec2 braked = o->velocity * (tb - 0.5 * scale.max_accel * tb * tb / v);
+      c = swept_surface_distance(*o, p - on, p - braked);
+    } else {
+      c = surface_distance(*o, p - on);
+    }
+    least = std::min(least, c - obs.robot_radius);
   }
 }
 
@@ -58,7 +75,7 @@ double predicted_drive(const Observation& obs, Vec2 target, double max_speed, co
   for (int k = 1; k <= drive_ticks + braking; ++k) {
     const WheelCommand command = k <= drive_ticks ? track(state, target, max_speed, robot, tracking) : WheelCommand{};
     state = integrate(state, command, robot, scale.dt);
-    lower_to_clearance(obs, near, state, k * scale.dt, least);
+    lower_to_clearance(obs, scale, near, state, k * scale.dt, least);
     if (k > drive_ticks && state.v_left == 0.0 && state.v_right == 0.0) break;
   }
   return least;
@@ -87,18 +104,18 @@ double drive_clearance(const Observation& obs, Vec2 target, double max_speed, co
   double drive = kInf, brake = kInf;
   if (!near_drive.empty()) {
     DiffDriveState state = first;
-    lower_to_clearance(obs, near_drive, state, scale.dt, drive);
+    lower_to_clearance(obs, scale, near_drive, state, scale.dt, drive);
     for (int k = 2; k <= ticks; ++k) {
       state = integrate(state, track(state, target, max_speed, robot, tracking), robot, scale.dt);
-      lower_to_clearance(obs, near_drive, state, k * scale.dt, drive);
+      lower_to_clearance(obs, scale, near_drive, state, k * scale.dt, drive);
     }
   }
   if (!near_brake.empty()) {
     DiffDriveState state = first;
-    lower_to_clearance(obs, near_brake, state, scale.dt, brake);
+    lower_to_clearance(obs, scale, near_brake, state, scale.dt, brake);
     for (int k = 2; k <= 1 + braking; ++k) {
       state = integrate(state, WheelCommand{}, robot, scale.dt);
-      lower_to_clearance(obs, near_brake, state, k * scale.dt, brake);
+      lower_to_clearance(obs, scale, near_brake, state, k * scale.dt, brake);
       if (state.v_left == 0.0 && state.v_right == 0.0) break;
     }
   }

@@ -51,6 +51,22 @@ TEST(Guard, AnArcThatWouldGrazeAPostIsSlowedOrStopped) {
   EXPECT_LT(g.max_speed, 2.0);
 }
 
+// Following another robot 0.08 m behind, both at 1.5 m/s: if the other brakes now, this one,
+// braking a tick later, closes 0.075 m. So it must not drive on, though a moving obstacle, which
+// follows its path and does not brake, at the same place and speed lets it. (Without this rule
+// two robots of the 1,000-robot swarm world met: the one in front, turning away, braked.)
+TEST(Guard, ARobotAheadMayBrakeAtAnyMoment) {
+  OneShape w({{0.0, 0.0}, 0.0}, {1.5, 1.5}, Circle{{0.58, 0.0}, 0.25}, {1.5, 0.0});
+  const Vec2 target{10.0, 0.0};
+  const Guard scripted = guarded_speed(w.obs, target, 1.5, kJackal, 0.025);
+  EXPECT_FALSE(scripted.stop);
+  EXPECT_EQ(scripted.max_speed, 1.5);
+  w.sensed.kind = SensedKind::Robot;
+  const Guard robot = guarded_speed(w.obs, target, 1.5, kJackal, 0.025);
+  EXPECT_TRUE(robot.stop || robot.max_speed < 0.5) << robot.max_speed;  // slows down at once
+  EXPECT_TRUE(robot.kept);
+}
+
 TEST(Evade, AStandingRobotGivesWayToADiscDrivingAtIt) {
   // A disc 1 m off, coming at 0.5 m/s straight at the robot: standing, it is hit within 2 s,
   // inside the 2.5 s horizon (ten body times).
