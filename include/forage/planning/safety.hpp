@@ -2,8 +2,9 @@
 // The last check between a planner's target and the wheels, shared by the planners that use it
 // (Nav2's collision monitor, in the planner's own terms): the tracking controller's drive
 // towards the target is predicted, tick by tick with the robot's acceleration limits, over the
-// time the robot needs to stop, against what the sensor sees (moving obstacles and other robots
-// moved on at their velocities). A target is checked as a segment when it is chosen; the robot
+// time the robot needs to stop, against what the sensor sees (moving obstacles moved on at their
+// velocities; other robots anywhere between braking as hard as the body can and moving on, since
+// each may brake at any moment). A target is checked as a segment when it is chosen; the robot
 // drives an arc to it, and an arc bulges. This catches the bulge.
 
 #include <optional>
