@@ -189,8 +189,10 @@ def run(scenario: Union[Scenario, PathLike], planner: Optional[str] = None, seed
         sensor: Optional[str] = None) -> Result:
     """Runs a scenario (a Scenario or a file) with, optionally, another planner, seed, planner
     parameters over the scenario's, sharing on/off, or another sensor (a spec as `--sensor`
-    takes it: "omni", "lidar[fov=4.71,rays=720,noise=0.01]"); as `forage run` does. The GIL is
-    released while it runs. Raises ScenarioError for bad input."""
+    takes it: "omni", "lidar[fov=4.71,rays=720,noise=0.01]"); as `forage run` does, which keeps
+    every tick unless a swarm is so large that its trajectory would pass 4 million samples (then
+    every n-th tick, the least n that fits, and each robot's start and end). The GIL is released
+    while it runs. Raises ScenarioError for bad input."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     source = getattr(scenario, "source", None) or f"<scenario {scenario.name}>"
