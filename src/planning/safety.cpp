@@ -46,9 +46,9 @@ void lower_to_clearance(const Observation& obs, const Scale& scale, const std::v
   for (const SensedObstacle* o : near) {
     const Vec2 on = o->velocity * t;
     double c = 0.0;
-    if (o->kind == SensedKind::Robot && (o->velocity.x != 0.0 || o->velocity.y != 0.0)) {
+    const double v = o->kind == SensedKind::Robot ? norm(o->velocity) : 0.0;
+    if (v > 0.0) {
       // Braking at a from speed v covers v tb - a tb^2 / 2 in tb = min(t, v / a).
-      const double v = norm(o->velocity);
       const double tb = std::min(t, v / scale.max_accel);
       const Vec2 braked = o->velocity * (tb - 0.5 * scale.max_accel * tb * tb / v);
       c = swept_surface_distance(*o, p - on, p - braked);
