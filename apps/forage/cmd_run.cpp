@@ -131,7 +131,7 @@ Action add_run_command(CLI::App& app) {
                   fmt::format("N: keep every N-th tick in trajectory.csv, 0 = only each robot's start and end "
                               "(default 1, or what keeps a large swarm within {} samples)",
                               kDefaultMaxSamples))
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1000000000}));
+      ->check(decimal_validator(1000000000, "TICKS"));
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "forage/io/plugin_loader.hpp"
@@ -29,18 +30,21 @@ struct UsageError : std::runtime_error {
 
 /// A seed as in the file (docs/scenario_format.md, "integer"): decimal digits only, at most
 /// 18446744073709551615; CLI11 alone would take hexadecimal and wrap larger numbers.
-inline CLI::Validator seed_validator() {
+/// A decimal integer from 0 to most, as written: no sign, no hex, no exponent, no space.
+inline CLI::Validator decimal_validator(std::uint64_t most, std::string name) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [most](std::string& text) -> std::string {
         std::uint64_t v = 0;
         const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-          return "must be a decimal integer from 0 to 18446744073709551615, got '" + text.substr(0, 40) + "'";
+        if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || v > most) {
+          return "must be a decimal integer from 0 to " + std::to_string(most) + ", got '" + text.substr(0, 40) + "'";
         }
         return {};
       },
-      "UINT64");
+      std::move(name));
 }
+
+inline CLI::Validator seed_validator() { return decimal_validator(UINT64_MAX, "UINT64"); }
 
 /// `--plugin FILE`, repeatable: planner plugins to load before the command runs.
 inline void add_plugin_option(CLI::App* cmd, std::vector<std::string>& plugins) {

@@ -175,10 +175,11 @@ TEST(Cli, RecordEveryThinsTheTrajectoryOnly) {
   const auto a = nlohmann::json::parse(slurp(dir / "all" / "summary.json"));
   const auto b = nlohmann::json::parse(slurp(dir / "thin" / "summary.json"));
   EXPECT_EQ(a["robots"], b["robots"]);
-  for (const char* bad : {"-1", "x", "''"}) {
+  for (const char* bad : {"-1", "x", "''", "1e3", "1000000001"}) {
     const auto r = test::run_command(run + (dir / "bad").string() + " --record-every " + bad);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
     EXPECT_EQ(count_lines(r.out), 1) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("--record-every: must be a decimal integer from 0 to 1000000000"), std::string::npos) << r.out;
   }
   std::filesystem::remove_all(dir);
 }
