@@ -100,18 +100,17 @@ BENCHMARK(BM_SwarmConstantDensity)->Arg(100000)->Iterations(10)->Unit(benchmark:
 // The same on one thread, timed by CPU time: the cost per robot-step of the implementation,
 // which a shared machine's load disturbs far less than wall-clock time on every core. The
 // cost exponent (time per tick against robots, at constant density) is read from these.
-// 10,000 robots at 5,000 discs a km^2, as BM_Swarm/10000/5000. Every size times the same ten
+// 10,000 robots at 5,000 discs a km^2, as BM_Swarm/10000/5000: `forage generate swarm --seed 5
+// --size N`'s world (generate_swarm). Every size times the same ten
 // ticks, the 21st to the 30th: a tick costs more as a run goes on (at 10,000 robots, ticks 21-50
 // cost 6% more a robot-step than ticks 21-25), so different stretches would not compare.
 void BM_SwarmSerialConstantDensity(benchmark::State& state) {
   const auto robots = static_cast<std::size_t>(state.range(0));
-  const double side = 1000.0 * std::sqrt(static_cast<double>(robots) / 10000.0);
-  const auto discs = static_cast<std::size_t>(5000.0 * (side / 1000.0) * (side / 1000.0));
-  Simulation sim(swarm_world(5, robots, discs, side), nullptr, {.executor = nullptr, .record_every = 0});
+  Simulation sim(generate_swarm(5, static_cast<int>(robots)), nullptr, {.executor = nullptr, .record_every = 0});
   const std::size_t steps = time_ticks(state, sim, robots);
   state.counters["cpu_us_per_robot_step"] = benchmark::Counter(
       static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["side_m"] = side;
+  state.counters["side_m"] = sim.scenario().bounds.max.x;
 }
 BENCHMARK(BM_SwarmSerialConstantDensity)
     ->Arg(1000)

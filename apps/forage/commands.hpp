@@ -28,9 +28,8 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A seed as in the file (docs/scenario_format.md, "integer"): decimal digits only, at most
-/// 18446744073709551615; CLI11 alone would take hexadecimal and wrap larger numbers.
-/// A decimal integer from 0 to most, as written: no sign, no hex, no exponent, no space.
+/// A decimal integer from 0 to most, as written: no sign, no hex, no exponent, no space. CLI11
+/// alone would take hexadecimal and wrap larger numbers.
 inline CLI::Validator decimal_validator(std::uint64_t most, std::string name) {
   return CLI::Validator(
       [most](std::string& text) -> std::string {
@@ -44,6 +43,8 @@ inline CLI::Validator decimal_validator(std::uint64_t most, std::string name) {
       std::move(name));
 }
 
+/// A seed as in the file (docs/scenario_format.md, "integer"): decimal digits only, at most
+/// 18446744073709551615.
 inline CLI::Validator seed_validator() { return decimal_validator(UINT64_MAX, "UINT64"); }
 
 /// `--plugin FILE`, repeatable: planner plugins to load before the command runs.
