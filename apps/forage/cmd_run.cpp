@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "forage/io/parallel_executor.hpp"
 #include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
@@ -26,7 +27,8 @@ struct RunOptions {
   ScenarioOverrides overrides;
   std::string out;
   std::string scan;  ///< --scan ROBOT: the map shows its last scan
-  std::optional<std::size_t> record_every;  ///< --record-every N; none = default_record_every()
+  std::optional<std::size_t> record_every;  ///< --record-every N; none = the simulation's default
+  int threads = 0;  ///< --threads N; 0 = one per core
 };
 
 /// A scan kept every half second of the run (up to ten robots): the viewer plays them and the map
@@ -64,10 +66,10 @@ int run(const RunOptions& opt) {
   // the run's length and not with the swarm: at most 20 scans a second of the run in all.
   const std::size_t tens = (scenario.robots.size() + 9) / 10;
   const auto scan_every = tens * static_cast<std::size_t>(std::max(1.0, std::round(kScanPeriod / scenario.sim.dt)));
-  // Every tick, unless the swarm is so large that its trace would pass the budget (or the
-  // command line says otherwise): a trajectory.csv then keeps every n-th tick.
-  const std::size_t record_every = opt.record_every.value_or(default_record_every(scenario));
-  Simulation sim(scenario, nullptr, {.record_every = record_every, .scan_every = lidar ? scan_every : 0});
+  // The robots' steps on every core: any executor gives the same bytes (docs/architecture.md).
+  const auto executor = io::make_parallel_executor(opt.threads);
+  Simulation sim(scenario, nullptr,
+                 {.executor = executor.get(), .record_every = opt.record_every, .scan_every = lidar ? scan_every : 0});
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
   // What each robot with a memory believed at the end: forage plot --memory draws it.
@@ -132,6 +134,9 @@ Action add_run_command(CLI::App& app) {
                               "(default 1, or what keeps a large swarm within {} samples)",
                               kDefaultMaxSamples))
       ->check(decimal_validator(1000000000, "TICKS"));
+  cmd->add_option("--threads", opt->threads,
+                  "Worker threads for the robots' steps (default one per core); the results are the same for any N")
+      ->check(CLI::Range(1, 1024));
   return [cmd, opt]() {
     if (!*cmd) return -1;
     opt->out_given = cmd->count("--out") > 0;

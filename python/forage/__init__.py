@@ -14,6 +14,7 @@ matplotlib figures. docs/python.md describes the API.
 from __future__ import annotations
 
 import math
+import numbers
 import os
 import tempfile
 from typing import Any, Dict, Iterable, Mapping, NamedTuple, Optional, Sequence, Union
@@ -186,18 +187,34 @@ def _structured(cols) -> np.ndarray:
 
 def run(scenario: Union[Scenario, PathLike], planner: Optional[str] = None, seed: Optional[int] = None,
         params: Optional[Mapping[str, float]] = None, share: Optional[bool] = None,
-        sensor: Optional[str] = None) -> Result:
+        sensor: Optional[str] = None, record_every: Optional[int] = None, threads: int = 1) -> Result:
     """Runs a scenario (a Scenario or a file) with, optionally, another planner, seed, planner
     parameters over the scenario's, sharing on/off, or another sensor (a spec as `--sensor`
     takes it: "omni", "lidar[fov=4.71,rays=720,noise=0.01]"); as `forage run` does, which keeps
     every tick unless a swarm is so large that its trajectory would pass 4 million samples (then
-    every n-th tick, the least n that fits, and each robot's start and end). The GIL is released
-    while it runs. Raises ScenarioError for bad input."""
+    every n-th tick, the least n that fits, and each robot's start and end). record_every: keep
+    every n-th tick instead (0: each robot's start and end alone), as `--record-every`.
+    threads: workers for the robots' steps, 0 for one per core; the result is the same for any
+    number (with more than one, summary's cpu_seconds is the process's). The GIL is released
+    while it runs. Raises ScenarioError for bad input, ValueError for a bad record_every or
+    threads."""
+    _check_count("record_every", record_every, 1000000000, none_ok=True)
+    _check_count("threads", threads, 1024)
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     source = getattr(scenario, "source", None) or f"<scenario {scenario.name}>"
     overrides = [(k, float(v)) for k, v in (params or {}).items()]
-    return Result(_forage._run(scenario, planner or "", seed, overrides, share, sensor or "", source))
+    return Result(_forage._run(scenario, planner or "", seed, overrides, share, sensor or "", source,
+                               None if record_every is None else int(record_every), int(threads)))
+
+
+def _check_count(name: str, value, most: int, none_ok: bool = False) -> None:
+    """value must be an int from 0 to most (or None, when none_ok): a bool, a float or a string
+    is not one."""
+    if value is None and none_ok:
+        return
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not 0 <= value <= most:
+        raise ValueError(f"{name}: must be an integer from 0 to {most}, got {value!r}")
 
 
 # --- the bench ----------------------------------------------------------------------------

@@ -15,6 +15,7 @@
 
 #include "bindings.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/parallel_executor.hpp"
 #include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
@@ -33,11 +34,13 @@ double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-double thread_cpu_seconds() {
+double clock_seconds(clockid_t clock) {
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(clock, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+double thread_cpu_seconds() { return clock_seconds(CLOCK_THREAD_CPUTIME_ID); }
+double process_cpu_seconds() { return clock_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
 /// One run: the scenario as run, its trace and summary, and when it ran.
 struct RunResult {
@@ -50,7 +53,8 @@ struct RunResult {
 
 RunResult run(const Scenario& scenario, const std::string& planner, std::optional<std::uint64_t> seed,
               const std::vector<std::pair<std::string, double>>& params, std::optional<bool> share,
-              const std::string& sensor, const std::string& file) {
+              const std::string& sensor, const std::string& file, std::optional<std::size_t> record_every,
+              int threads) {
   const io::RunOverrides overrides{.planner = planner,
                                    .params = params,
                                    .seed = seed,
@@ -63,12 +67,17 @@ RunResult run(const Scenario& scenario, const std::string& planner, std::optiona
   const py::gil_scoped_release release;
   r.scenario = io::with_overrides(scenario, overrides, file);
   r.started = monotonic_seconds();
-  const double cpu0 = thread_cpu_seconds();
+  // On one thread, the CPU time of this thread, whatever other Python threads do; on more, the
+  // process's, which then counts theirs too.
+  const auto cpu = threads == 1 ? thread_cpu_seconds : process_cpu_seconds;
+  const double cpu0 = cpu();
   {
-    Simulation sim(r.scenario, nullptr, {.record_every = default_record_every(r.scenario)});
+    const auto executor = threads == 1 ? nullptr : io::make_parallel_executor(threads);
+    Simulation sim(r.scenario, nullptr,
+                   {.executor = executor.get(), .record_every = record_every});
     r.trace = sim.run();
   }
-  r.summary = summarize(r.scenario, r.trace, thread_cpu_seconds() - cpu0);
+  r.summary = summarize(r.scenario, r.trace, cpu() - cpu0);
   r.finished = monotonic_seconds();
   return r;
 }
@@ -180,7 +189,7 @@ void bind_run(py::module_& m) {
       .def("violations", violations);
 
   m.def("_run", run, py::arg("scenario"), py::arg("planner"), py::arg("seed"), py::arg("params"), py::arg("share"),
-        py::arg("sensor"), py::arg("file"));
+        py::arg("sensor"), py::arg("file"), py::arg("record_every"), py::arg("threads"));
   m.def("_bench", bench, py::arg("scenarios"), py::arg("planners"), py::arg("seeds"), py::arg("threads"),
         py::arg("out"), py::arg("shard"), py::arg("sensor"), py::arg("command"));
 }

@@ -52,3 +52,27 @@ def test_a_sensor_override_is_the_clis(thesis, forage_cli, tmp_path):
     assert r.summary["sensor"]["spec"] == spec
     with pytest.raises(forage.ScenarioError, match=r"^sensor fov: must be a finite number, got 'x'$"):
         forage.run(path, sensor="lidar[fov=x]")
+
+
+def test_threads_and_record_every_are_the_clis(thesis, forage_cli, tmp_path):
+    # threads= changes no byte; record_every= thins the trajectory as --record-every does.
+    path = thesis / "swarm-sharing.yaml"
+    one = forage.run(path)
+    assert forage.run(path, threads=2).trajectory_csv() == one.trajectory_csv()
+    assert forage.run(path, threads=0).trajectory_csv() == one.trajectory_csv()
+    out = tmp_path / "thin"
+    done = forage_cli("run", path, "--record-every", 10, "--threads", 1, "--out", out)
+    assert done.returncode == 0, done.stderr
+    thin = forage.run(path, record_every=10)
+    assert thin.trajectory_csv() == (out / "trajectory.csv").read_text()
+    rows = lambda r: sum(len(a) for a in r.trajectories.values())
+    assert rows(thin) < rows(one) / 5
+    ends = forage.run(path, record_every=0)
+    assert all(len(a) == 2 for a in ends.trajectories.values())
+    # The measures are counted at every tick whatever is kept.
+    for r in (thin, ends):
+        assert [x["path_length"] for x in r.summary["robots"]] == [x["path_length"] for x in one.summary["robots"]]
+    for name, bad in (("threads", -1), ("threads", 1025), ("threads", 1.5), ("threads", True),
+                      ("record_every", -1), ("record_every", "3"), ("record_every", 10**10)):
+        with pytest.raises(ValueError, match=rf"^{name}: must be an integer from 0 to "):
+            forage.run(path, **{name: bad})

@@ -76,7 +76,11 @@ std::size_t default_record_every(const Scenario& scenario, std::size_t max_sampl
 }
 
 Simulation::Simulation(Scenario scenario, std::unique_ptr<VirtualObstacleBoard> board, SimOptions options)
-    : scenario_(std::move(scenario)), world_(make_world(scenario_)), board_(std::move(board)), options_(options) {
+    : scenario_(std::move(scenario)),
+      world_(make_world(scenario_)),
+      board_(std::move(board)),
+      options_(options),
+      record_every_(options.record_every.value_or(default_record_every(scenario_))) {
   if (!board_) board_ = std::make_unique<LocalBoard>(scenario_.swarm, scenario_.robots.size());
   trace_.dt = scenario_.sim.dt;
   boundary_ = boundary_slabs(scenario_.bounds);
@@ -169,7 +173,7 @@ bool Simulation::step() {
     }
     RobotAgent& a = agents_[running[k]];
     const std::uint32_t i = bodies_.robot_of(running[k]);
-    record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, options_.record_every);
+    record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, record_every_);
     // The scan this tick was planned from, cast at t_prev: on the period from t = 0, and the
     // robot's last.
     if (keep_scans && ((tick_ - 1) % options_.scan_every == 0 || a.status != RobotStatus::Running)) {

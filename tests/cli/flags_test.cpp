@@ -1,4 +1,4 @@
-// Issue 11.8: a --seed is read as in the file: decimal, at most 2^64 - 1.
+// Issue 11.8: a --seed is read as in the file: decimal, at most 2^64 - 1. And the other flags of a run.
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -56,6 +56,28 @@ TEST(Flags, ASensorOverrideIsRunAndRecorded) {
   ASSERT_EQ(omni.status, 0) << omni.out;
   EXPECT_NE(test::slurp(dir / "omni" / "summary.json").find("\"spec\": \"omni\""), std::string::npos);
   EXPECT_NE(test::slurp(dir / "omni" / "trajectory.csv"), test::slurp(dir / "r" / "trajectory.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// forage run --threads N: the robots' steps on N workers, the same bytes for any N.
+TEST(Flags, ThreadsChangeNoByteOfARun) {
+  const auto dir = test::temp_dir("threads");
+  const std::string run = kForage + " run " + test::thesis_file("swarm-sharing") + " --out ";
+  for (const char* n : {"1", "2", "3"}) {
+    const auto r = test::run_command(run + (dir / n).string() + " --threads " + n);
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  const std::string one = test::slurp(dir / "1" / "trajectory.csv");
+  EXPECT_GT(std::count(one.begin(), one.end(), '\n'), 1000);
+  EXPECT_EQ(test::slurp(dir / "2" / "trajectory.csv"), one);
+  EXPECT_EQ(test::slurp(dir / "3" / "trajectory.csv"), one);
+  for (const char* bad : {"0", "x", "1025", "''"}) {
+    const auto r = test::run_command(run + (dir / "bad").string() + " --threads " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_NE(r.out.find("--threads"), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   std::filesystem::remove_all(dir);
 }
 

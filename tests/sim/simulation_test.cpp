@@ -111,12 +111,16 @@ TEST(Simulation, DefaultRecordEveryKeepsATraceWithinItsBudget) {
   const Scenario big = generate_swarm(5, 10000);
   EXPECT_EQ(default_record_every(big), 97u);  // 10,000 robots for 38,591 ticks in 4 M samples
   EXPECT_EQ(default_record_every(big, 20000), 0u);  // not even the ends: only those
+  // It is the simulation's default: a library caller's swarm is bounded as forage run's is.
+  EXPECT_EQ(Simulation(big).record_every(), 97u);
+  EXPECT_EQ(Simulation(big, nullptr, {.record_every = 1}).record_every(), 1u);
   // A budget of 600 samples for swarm-sharing's 6 robots and 12,000 ticks: 98 samples a robot
   // besides its start and end, every 123rd tick.
   const Scenario s = test::with_planner(test::thesis("swarm-sharing"), "swbfo", 1);
   const std::size_t every = default_record_every(s, 600);
   EXPECT_EQ(every, 123u);
   Simulation full(s);
+  EXPECT_EQ(full.record_every(), 1u);
   Simulation thin(s, nullptr, {.record_every = every});
   const Trace& a = full.run();
   const Trace& b = thin.run();

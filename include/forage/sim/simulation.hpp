@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "forage/sim/executor.hpp"
@@ -24,9 +25,10 @@ struct SimOptions {
   /// Runs the per-robot work; none = serially on the calling thread. Not owned.
   Executor* executor = nullptr;
   /// Keep one sample every this many ticks (the start and every robot's last sample are always
-  /// kept); 0 keeps only those two. Memory is then bounded for any swarm size; path_length,
-  /// min_clearance and steps are counted over every tick whatever this is.
-  std::size_t record_every = 1;
+  /// kept); 0 keeps only those two; none, the default, default_record_every(scenario): every
+  /// tick unless the swarm's trace would pass kDefaultMaxSamples. So memory is bounded for any
+  /// swarm size. path_length, min_clearance and steps are counted over every tick whatever this is.
+  std::optional<std::size_t> record_every;
   /// Under the lidar, keep the robots' scan every this many ticks, and each robot's last
   /// (RobotTrace::scans); 0, the default, keeps none. A 720-ray scan is 2.9 KB in memory.
   std::size_t scan_every = 0;
@@ -40,7 +42,7 @@ inline constexpr std::size_t kDefaultMaxSamples = 4000000;
 /// counting every robot running until sim.max_time: 1, every tick, for all but a large swarm
 /// (the largest shipped scenario, warehouse-fleet, would keep 240,000), more for one (10,000
 /// robots for 1,930 s: every 97th tick), and 0, the start and end alone, when even those fill
-/// the budget. What forage run, forage bench and the Python run() record, unless told otherwise.
+/// the budget. What a Simulation records unless SimOptions::record_every says otherwise.
 std::size_t default_record_every(const Scenario& scenario, std::size_t max_samples = kDefaultMaxSamples);
 
 class Simulation {
@@ -63,6 +65,8 @@ class Simulation {
   const Trace& trace() const { return trace_; }
   const World& world() const { return world_; }
   const Scenario& scenario() const { return scenario_; }
+  /// The ticks between two recorded samples (SimOptions::record_every, or its default).
+  std::size_t record_every() const { return record_every_; }
   /// What each robot whose planner has a memory map believes now, in robot order (none for
   /// planners without one): at the end of a run, what it believed then.
   std::vector<RobotMemory> memories() const;
@@ -78,6 +82,7 @@ class Simulation {
   std::vector<RobotAgent> agents_;  // by slot (RobotBodies::robots)
   std::vector<std::uint32_t> slot_of_;  // by robot
   SimOptions options_;
+  std::size_t record_every_ = 1;  // options_.record_every, resolved
   RobotBodies bodies_;  // each robot's body at t, what the others sense; bodies_.running: the running robots
   std::array<Shape, 4> boundary_;   // 1 m deep slabs just outside the bounds, sensed as walls
   Trace trace_;

@@ -240,8 +240,9 @@ std::vector<BenchRow> run_one(const Scenario& base, const std::string& planner, 
   s.planner = apply_planner(s.planner, v.name, v.params);
   s.sim.seed = seed;
   const double cpu0 = thread_cpu_seconds();
-  // The rows need the counts, not the samples: the trace is kept only within the budget.
-  Simulation sim(s, nullptr, {.record_every = default_record_every(s)});
+  // The rows need the counts, not the samples: the simulation's default keeps a large swarm's
+  // trace within its budget.
+  Simulation sim(s);
   const Trace& trace = sim.run();
   const RunSummary summary = summarize(s, trace, 0.0);
   const double cpu = thread_cpu_seconds() - cpu0;
