@@ -106,6 +106,25 @@ def test_the_bench_runs_a_python_planner_on_its_threads(open_field, tmp_path):
         assert df[df["planner"] == p]["path_length"].nunique() == 1
 
 
+def test_a_swarm_of_python_planners_runs_on_many_threads(thesis):
+    # Each robot's planner instance is stepped by whichever worker has it, under the GIL: the
+    # same trajectories as on one thread, and an exception in step() still reaches the caller.
+    path = thesis / "swarm-sharing.yaml"
+    one = forage.run(path, planner="py-wheels", seed=2)
+    assert len(one.statuses) == 6
+    assert forage.run(path, planner="py-wheels", seed=2, threads=2).trajectory_csv() == one.trajectory_csv()
+    with pytest.raises(RuntimeError, match="no step today"):
+        forage.run(path, planner="py-fails", threads=2)
+
+
+class Fails(forage.Planner):
+    def step(self, obs):
+        raise RuntimeError("no step today")
+
+
+forage.register_planner("py-fails", Fails)
+
+
 class Ctor(forage.Planner):
     instances = 0
     lock = threading.Lock()
