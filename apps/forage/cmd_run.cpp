@@ -86,8 +86,27 @@ int run(const RunOptions& opt) {
 
 void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out) {
   std::string outcome;
-  for (const auto& r : summary.robots) {
-    outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
+  if (summary.robots.size() <= kOutcomeRobots) {
+    for (const auto& r : summary.robots) {
+      outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
+    }
+  } else {
+    // A swarm's line counts its robots by status, collisions first, not one entry a robot
+    // (summary.json has those).
+    outcome = fmt::format("{} robots", summary.robots.size());
+    for (const RobotStatus status : {RobotStatus::Collided, RobotStatus::Reached, RobotStatus::Unreachable,
+                                     RobotStatus::Stuck, RobotStatus::Timeout, RobotStatus::Lost, RobotStatus::Running}) {
+      std::size_t n = 0;
+      double last = 0.0;
+      for (const auto& r : summary.robots) {
+        if (r.status != status) continue;
+        ++n;
+        last = std::max(last, r.time);
+      }
+      if (n == 0) continue;
+      outcome += fmt::format(", {} {}", n, to_string(status));
+      if (status == RobotStatus::Reached) outcome += fmt::format(" (the last at {:.1f}s)", last);
+    }
   }
   fmt::print("{} [{} seed {}]: {} -> {}\n", scenario.name, scenario.planner.name, scenario.sim.seed, outcome, out);
 }

@@ -1,6 +1,7 @@
 // The forage command line end to end: exit codes, one-line errors, the files of a run, and
 // their agreement with each other.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -180,6 +181,36 @@ TEST(Cli, RecordEveryThinsTheTrajectoryOnly) {
     EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
     EXPECT_EQ(count_lines(r.out), 1) << bad << ": " << r.out;
     EXPECT_NE(r.out.find("--record-every: must be a decimal integer from 0 to 1000000000"), std::string::npos) << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A swarm's outcome line counts its robots by status; up to 20 robots it lists each.
+TEST(Cli, ASwarmsOutcomeLineCountsItsRobots) {
+  const auto dir = test::temp_dir("outcome-line");
+  for (const int robots : {20, 21}) {
+    std::string yaml = "name: row\nbounds: [-5, -5, 15, 50]\nplanner: {name: apf}\nsim: {max_time: 60}\nrobots:\n";
+    for (int i = 0; i < robots; ++i) {
+      yaml += fmt::format("  - {{name: r{}, start: [0, {}], goal: [4, {}]}}\n", i, 2 * i, 2 * i);
+    }
+    const auto file = dir / fmt::format("row{}.yaml", robots);
+    std::ofstream(file) << yaml;
+    const auto r = test::run_command(kForage + " run " + file.string() + " --out " + (dir / "out").string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_EQ(count_lines(r.out), 1) << r.out;
+    const auto summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+    double last = 0.0;
+    for (const auto& robot : summary["robots"]) {
+      ASSERT_EQ(robot["status"], "reached") << robot;
+      last = std::max(last, robot["time"].get<double>());
+    }
+    if (robots == 20) {
+      EXPECT_NE(r.out.find("[apf seed 1]: r0 reached "), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find(", r19 reached "), std::string::npos) << r.out;
+    } else {
+      EXPECT_EQ(r.out, fmt::format("row [apf seed 1]: 21 robots, 21 reached (the last at {:.1f}s) -> {}\n", last,
+                                   (dir / "out").string()));
+    }
   }
   std::filesystem::remove_all(dir);
 }
