@@ -3,6 +3,7 @@
 // that cannot escape it. Every trajectory must also be physically valid. Then the installed
 // conformance suite on every built-in planner.
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <map>
@@ -104,6 +105,55 @@ INSTANTIATE_TEST_SUITE_P(ThesisScenarios, Conformance, ::testing::ValuesIn(all_c
                            }
                            return n;
                          });
+
+// A planner whose robots share state: each tick, the robots count off in the order they step,
+// and each aims a metre to one side of its goal or the other by its number. Serially the robots
+// step in one order every tick, so two serial runs agree (the suite's test before this one
+// passed it); the suite must still find it out.
+struct NoParams {};
+
+struct CountOff {
+  double t = -1.0;
+  int next = 0;
+};
+CountOff count_off;  // every robot's: the fault
+
+class CountsOff final : public LocalPlanner {
+ public:
+  CountsOff(NoParams, const PlannerContext& ctx) : speed_(0.5 * ctx.scale.max_speed) {}
+  std::string_view name() const override { return "test-counts-off"; }
+  PlanStep step(const Observation& obs) override {
+    if (obs.t != count_off.t) count_off = {.t = obs.t, .next = 0};
+    const int number = count_off.next++;
+    PlanStep out;
+    out.target = obs.goal + Vec2{0.0, number == 0 ? 1.0 : -1.0};
+    out.max_speed = speed_;
+    return out;
+  }
+
+ private:
+  double speed_;
+};
+
+TEST(ConformanceSuite, FindsAPlannerWhoseRobotsShareState) {
+  static const bool registered = [] {
+    register_planner(planner_registration<NoParams, CountsOff>("test-counts-off", "robots that count off",
+                                                               std::span<const ParamSpec<NoParams>>{}));
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  const Scenario s = conformance::open_field("test-counts-off", 7);
+  Simulation a(s);
+  Simulation b(s);
+  const Trace& ta = a.run();
+  const Trace& tb = b.run();
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(ta.robots[i].samples.back().pose.position, tb.robots[i].samples.back().pose.position) << i;
+  }
+  EXPECT_NONFATAL_FAILURE(conformance::expect_deterministic(s), "do they share state?");
+  // The trap world has one robot, which counts off alone.
+  conformance::expect_deterministic(conformance::trap("test-counts-off", 7));
+}
 
 // The installed suite (forage/testing/conformance.hpp), which out-of-tree planners run too.
 FORAGE_PLANNER_CONFORMANCE(Installed, "apf", "bfo", "swbfo", "bug2", "tangentbug", "swbfo[memory=0]");

@@ -9,7 +9,10 @@
 // --planners` takes them), four tests on two small worlds built here:
 //   PhysicallyValid       both worlds: no collision, and the trace keeps the robot's limits
 //                         (check_physical_validity: speeds, accelerations, bounds, overlap)
-//   Deterministic         both worlds run twice with one seed give the same trace, bit for bit
+//   Deterministic         both worlds run twice with one seed give the same trace, bit for bit:
+//                         once serially, once with its robots last first, each on a thread of
+//                         its own (as forage run --threads may run them), so that a planner
+//                         sharing state between its robots or keeping it per thread fails
 //   ReachesOpenFieldGoal  two robots cross an empty field to their goals
 //   StopsCleanlyInTrap    a U-shaped wall opens towards the robot across its way: the robot
 //                         reaches the goal, or ends stuck or unreachable, declared before the
@@ -21,7 +24,9 @@
 
 #include <cctype>
 #include <cstdint>
+#include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "forage/metrics/metrics.hpp"
@@ -82,10 +87,33 @@ inline void expect_physically_valid(const Scenario& s) {
   expect_physically_valid(s, sim.world(), sim.run());
 }
 
-/// Runs s twice and adds a failure where the two traces differ.
+/// Runs each robot's work on a thread of its own, one after another, the last robot first: any
+/// executor may run robots in any order and on any thread, so a planner whose robots share
+/// state (a static counter, a global generator) or that keeps it per thread gives another trace
+/// under it, every time, not only when a race happens to go the other way.
+class ReversedThreadsExecutor final : public Executor {
+ public:
+  void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) override {
+    for (std::size_t i = n; i-- > 0;) {
+      std::exception_ptr error;
+      std::thread([&] {
+        try {
+          body(i, i + 1);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      }).join();
+      if (error) std::rethrow_exception(error);
+    }
+  }
+};
+
+/// Runs s twice, serially and under ReversedThreadsExecutor, and adds a failure where the two
+/// traces differ.
 inline void expect_deterministic(const Scenario& s) {
+  ReversedThreadsExecutor reversed;
   Simulation first(s);
-  Simulation second(s);
+  Simulation second(s, nullptr, {.executor = &reversed});
   const Trace& a = first.run();
   const Trace& b = second.run();
   ASSERT_EQ(a.robots.size(), b.robots.size());
@@ -101,7 +129,8 @@ inline void expect_deterministic(const Scenario& s) {
       const bool same = p.t == q.t && p.pose.position.x == q.pose.position.x && p.pose.position.y == q.pose.position.y &&
                         p.pose.yaw == q.pose.yaw && p.v_left == q.v_left && p.v_right == q.v_right && p.mode == q.mode;
       if (!same) {
-        ADD_FAILURE() << s.name << " " << x.name << ": the runs part at t=" << p.t;
+        ADD_FAILURE() << s.name << " " << x.name << ": the runs part at t=" << p.t
+                      << " (the second ran the robots last first, each on a thread of its own: do they share state?)";
         return;
       }
     }
