@@ -1,6 +1,9 @@
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -34,6 +37,32 @@ struct RunOptions {
 /// A scan kept every half second of the run (up to ten robots): the viewer plays them and the map
 /// draws the last. A 720-ray scan is about 4 KB of scans.csv.
 constexpr double kScanPeriod = 0.5;  // [s]
+
+/// Steps sim to its end. On a terminal, a line on stderr, redrawn once a second, says how far
+/// the run has come (its time, the robots that have ended, how much faster than real time) and
+/// is cleared at the end; into a pipe or a file nothing, so the outcome stays the one line.
+const Trace& run_showing_progress(Simulation& sim) {
+  if (::isatty(2) != 1) return sim.run();
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto shown = start;
+  bool any = false;
+  const std::size_t robots = sim.trace().robots.size();
+  while (sim.step()) {
+    const auto now = Clock::now();
+    if (now - shown < std::chrono::seconds(1)) continue;
+    shown = now;
+    std::size_t ended = 0;
+    for (const RobotTrace& r : sim.trace().robots) ended += r.status != RobotStatus::Running ? 1 : 0;
+    const double wall = std::chrono::duration<double>(now - start).count();
+    fmt::print(stderr, "\rforage run: {:.1f} of {:.1f} s, {} of {} robots ended, {:.1f}x real time ", sim.time(),
+               sim.scenario().sim.max_time, ended, robots, sim.time() / wall);
+    std::fflush(stderr);
+    any = true;
+  }
+  if (any) fmt::print(stderr, "\r\033[K");
+  return sim.trace();
+}
 
 /// CPU time of this process [s], whatever else the machine is doing.
 double cpu_seconds() {
@@ -70,7 +99,7 @@ int run(const RunOptions& opt) {
   const auto executor = io::make_parallel_executor(opt.threads);
   Simulation sim(scenario, nullptr,
                  {.executor = executor.get(), .record_every = opt.record_every, .scan_every = lidar ? scan_every : 0});
-  const Trace& trace = sim.run();
+  const Trace& trace = run_showing_progress(sim);
   const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
   // What each robot with a memory believed at the end: forage plot --memory draws it.
   const std::vector<RobotMemory> memories = sim.memories();
