@@ -12,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "forage/io/cpu_time.hpp"
 #include "forage/io/parallel_executor.hpp"
 #include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
@@ -64,13 +65,6 @@ const Trace& run_showing_progress(Simulation& sim) {
   return sim.trace();
 }
 
-/// CPU time of this process [s], whatever else the machine is doing.
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 int run(const RunOptions& opt) {
   std::string text;
   const Scenario scenario = load_scenario(opt.scenario, opt.overrides, text);
@@ -90,7 +84,7 @@ int run(const RunOptions& opt) {
                                         : std::filesystem::path(opt.out);
   // An output directory that cannot be made or replaced is a usage error, found before the run.
   io::RunDirectory run_dir(out);
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = io::process_cpu_seconds();
   // A swarm keeps them less often, one period more each ten robots, so that scans.csv grows with
   // the run's length and not with the swarm: at most 20 scans a second of the run in all.
   const std::size_t tens = (scenario.robots.size() + 9) / 10;
@@ -100,7 +94,7 @@ int run(const RunOptions& opt) {
   Simulation sim(scenario, nullptr,
                  {.executor = executor.get(), .record_every = opt.record_every, .scan_every = lidar ? scan_every : 0});
   const Trace& trace = run_showing_progress(sim);
-  const RunSummary summary = summarize(scenario, trace, cpu_seconds() - cpu0);
+  const RunSummary summary = summarize(scenario, trace, io::process_cpu_seconds() - cpu0);
   // What each robot with a memory believed at the end: forage plot --memory draws it.
   const std::vector<RobotMemory> memories = sim.memories();
   io::write_run_directory(run_dir, text, scenario, trace, summary,

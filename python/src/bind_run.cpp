@@ -15,6 +15,7 @@
 
 #include "bindings.hpp"
 #include "forage/io/bench.hpp"
+#include "forage/io/cpu_time.hpp"
 #include "forage/io/parallel_executor.hpp"
 #include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
@@ -34,13 +35,6 @@ double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-double clock_seconds(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-double thread_cpu_seconds() { return clock_seconds(CLOCK_THREAD_CPUTIME_ID); }
-double process_cpu_seconds() { return clock_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
 /// One run: the scenario as run, its trace and summary, and when it ran.
 struct RunResult {
@@ -69,7 +63,7 @@ RunResult run(const Scenario& scenario, const std::string& planner, std::optiona
   r.started = monotonic_seconds();
   // On one thread, the CPU time of this thread, whatever other Python threads do; on more, the
   // process's, which then counts theirs too.
-  const auto cpu = threads == 1 ? thread_cpu_seconds : process_cpu_seconds;
+  const auto cpu = threads == 1 ? io::thread_cpu_seconds : io::process_cpu_seconds;
   const double cpu0 = cpu();
   {
     const auto executor = threads == 1 ? nullptr : io::make_parallel_executor(threads);

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "dds/dds_options.hpp"
+#include "forage/io/cpu_time.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 
@@ -87,12 +88,6 @@ class Children {
   std::vector<double> cpu_;
 };
 
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 /// The command line of robot `name`'s agent: the same file, overrides and DDS options as ours.
 std::vector<std::string> agent_args(const DdsCliOptions& o, const std::string& name) {
   std::vector<std::string> a = {"forage", "agent", o.scenario, "--robot", name, "--domain",
@@ -119,9 +114,9 @@ int run_swarm(SwarmOptions& opt) {
   if (opt.processes) {
     for (const RobotSpec& r : scenario.robots) children.spawn(agent_args(opt.common, r.name));
   }
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = io::process_cpu_seconds();
   dds::Recording rec = dds::run_recorder(scenario, opt.common.dds);
-  RunSummary summary = summarize(scenario, rec.trace, cpu_seconds() - cpu0);
+  RunSummary summary = summarize(scenario, rec.trace, io::process_cpu_seconds() - cpu0);
   summary.dds_dropped = rec.dropped;
   // Agents leave once they read the stop; one that does not is killed with the rest.
   const int failed = children.reap(10.0);

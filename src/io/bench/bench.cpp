@@ -25,6 +25,7 @@
 #include <thread>
 #include <tuple>
 
+#include "forage/io/cpu_time.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 #include "forage/metrics/metrics.hpp"
@@ -41,13 +42,6 @@ using Clock = std::chrono::steady_clock;
 using Key = std::tuple<std::string, std::string, std::uint64_t>;
 
 Key key_of(const BenchRow& r) { return {r.scenario, run_label(r), r.seed}; }
-
-/// CPU time of the calling thread [s]: one run's cost, whatever the other workers do.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 std::string duration_text(double seconds) {
   const auto s = static_cast<long long>(std::llround(std::max(0.0, seconds)));
