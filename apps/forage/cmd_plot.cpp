@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "forage/io/figures.hpp"
+#include "forage/io/parallel_executor.hpp"
 #include "forage/io/run_reader.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
@@ -23,6 +24,7 @@ struct PlotOptions {
   std::string scan;    ///< --scan ROBOT
   std::string memory;  ///< --memory ROBOT
   std::vector<std::string> plugins;  // a run of a plugin's planner names it in scenario.yaml
+  int threads = 0;                   ///< --threads N; 0 = one per core
 };
 
 int plot(const PlotOptions& opt) {
@@ -52,7 +54,8 @@ int plot(const PlotOptions& opt) {
   std::vector<io::Figure> figures(io::kAllFigures.begin(), io::kAllFigures.end());
   if (!opt.only.empty()) figures = {*io::figure_from_string(opt.only)};
   io::remove_stale_temporaries(opt.dir);  // a killed plot's half-written figures
-  io::write_figures(opt.dir, figures, run.scenario, run.trace, options);
+  const auto executor = io::make_parallel_executor(opt.threads);
+  io::write_figures(opt.dir, figures, run.scenario, run.trace, options, executor.get());
   for (io::Figure f : figures) written += fmt::format(" {0}.svg {0}.png", io::to_string(f));
   fmt::print("{}:{}\n", opt.dir, written);
   return kExitOk;
@@ -71,6 +74,8 @@ Action add_plot_command(CLI::App& app) {
   cmd->add_option("--memory", opt->memory,
                   "ROBOT: draw only memory-ROBOT.svg/.png, what that robot believed at the end (memory.csv)")
       ->excludes("--only");
+  cmd->add_option("--threads", opt->threads, "Worker threads drawing the figures (default one per core); the same bytes for any N")
+      ->check(CLI::Range(1, 1024));
   add_plugin_option(cmd, opt->plugins);
   return [cmd, opt]() { return *cmd ? plot(*opt) : -1; };
 }

@@ -99,7 +99,7 @@ int run(const RunOptions& opt) {
   const std::vector<RobotMemory> memories = sim.memories();
   io::write_run_directory(run_dir, text, scenario, trace, summary,
                           {.command = io::command_line(), .machine = io::machine_description()},
-                          {.memories = memories, .scan_robot = opt.scan});
+                          {.memories = memories, .scan_robot = opt.scan, .executor = executor.get()});
 
   print_outcome(scenario, summary, out.string());
   return kExitOk;
@@ -177,7 +177,8 @@ Action add_run_command(CLI::App& app) {
                               kDefaultMaxSamples))
       ->check(decimal_validator(1000000000, "TICKS"));
   cmd->add_option("--threads", opt->threads,
-                  "Worker threads for the robots' steps (default one per core); the results are the same for any N")
+                  "Worker threads for the robots' steps and for writing the files (default one per core); the "
+                  "results are the same for any N")
       ->check(CLI::Range(1, 1024));
   return [cmd, opt]() {
     if (!*cmd) return -1;

@@ -9,6 +9,7 @@
 
 #include "figure_checks.hpp"
 #include "forage/io/figures.hpp"
+#include "forage/io/parallel_executor.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/metrics/metrics.hpp"
 #include "test_support.hpp"
@@ -100,6 +101,63 @@ TEST(Figures, SameInputSameBytes) {
   for (Figure f : io::kAllFigures) {
     for (ImageFormat format : {ImageFormat::Svg, ImageFormat::Png}) {
       EXPECT_EQ(io::render_figure(f, format, s, trace), io::render_figure(f, format, s, trace)) << io::to_string(f);
+    }
+  }
+}
+
+// The files of a run are made on several threads at once (forage run --threads): a swarm's run
+// with memories, written serially and on three threads, gives the same files, byte for byte.
+TEST(Figures, ARunDirectoryWrittenOnManyThreadsHoldsTheSameBytes) {
+  const auto file = test::source_dir() / "scenarios" / "thesis" / "swarm-sharing.yaml";
+  const Scenario s = io::load_scenario(file);
+  Simulation sim(s);
+  const Trace& trace = sim.run();
+  const std::vector<RobotMemory> memories = sim.memories();
+  ASSERT_FALSE(memories.empty());
+  const RunSummary summary = summarize(s, trace, 0.0);
+  const auto root = test::temp_dir("figures-threads");
+  const auto executor = io::make_parallel_executor(3);
+  for (const char* name : {"serial", "threads"}) {
+    io::RunDirectory run(root / name);
+    io::write_run_directory(run, test::slurp(file), s, trace, summary, {},
+                            {.memories = memories, .executor = name == std::string("threads") ? executor.get() : nullptr});
+  }
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root / "serial")) {
+    const auto other = root / "threads" / entry.path().filename();
+    ASSERT_TRUE(std::filesystem::exists(other)) << other;
+    EXPECT_TRUE(test::slurp(entry.path()) == test::slurp(other)) << entry.path().filename();
+    ++files;
+  }
+  // trajectory, viewer, three figures twice, memory, two scenarios, summary.
+  EXPECT_EQ(files, 12u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(root / "threads"), std::filesystem::directory_iterator()),
+            static_cast<std::ptrdiff_t>(files));
+}
+
+// A job that fails does not stop the others, and the error reported is the first job's in order,
+// however the jobs were spread over threads.
+TEST(Figures, WriteFilesReportsTheFirstFailureInOrder) {
+  const auto executor = io::make_parallel_executor(2);
+  for (Executor* e : {static_cast<Executor*>(nullptr), executor.get()}) {
+    const auto dir = test::temp_dir(e == nullptr ? "write-files-serial" : "write-files-threads");
+    std::vector<io::FileJob> jobs;
+    for (int k = 0; k < 8; ++k) {
+      jobs.push_back({dir / ("f" + std::to_string(k) + ".txt"), [k]() -> std::string {
+                        if (k == 3 || k == 6) throw std::runtime_error("job " + std::to_string(k) + " failed");
+                        return "file " + std::to_string(k) + "\n";
+                      }});
+    }
+    try {
+      io::write_files(jobs, e);
+      ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& error) {
+      EXPECT_STREQ(error.what(), "job 3 failed");
+    }
+    for (int k = 0; k < 8; ++k) {
+      const auto f = dir / ("f" + std::to_string(k) + ".txt");
+      if (k == 3 || k == 6) EXPECT_FALSE(std::filesystem::exists(f)) << f;
+      else EXPECT_EQ(test::slurp(f), "file " + std::to_string(k) + "\n") << f;
     }
   }
 }

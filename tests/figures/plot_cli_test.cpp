@@ -36,6 +36,10 @@ TEST(PlotCli, RedrawsTheSameFiguresFromTheRunDirectory) {
   ASSERT_EQ(p.status, 0) << p.out;
   EXPECT_EQ(count_lines(p.out), 1) << p.out;
   for (const char* f : kFigureFiles) EXPECT_TRUE(test::slurp(out / f) == before[f]) << f;
+  // On one thread, as on every core (the default), the same bytes.
+  for (const char* f : kFigureFiles) std::filesystem::remove(out / f);
+  ASSERT_EQ(test::run_command(kForage + " plot " + out.string() + " --threads 1").status, 0);
+  for (const char* f : kFigureFiles) EXPECT_TRUE(test::slurp(out / f) == before[f]) << f << ", --threads 1";
 }
 
 TEST(PlotCli, OnlyOneFigureAtAnotherWidth) {
@@ -61,7 +65,9 @@ TEST(PlotCli, BadInputExitsTwoWithOneLine) {
   ASSERT_EQ(test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --out " + out.string()).status, 0);
   for (const std::string& args : std::vector<std::string>{"plot", "plot " + (dir / "missing").string(),
                                                          "plot " + out.string() + " --only maps",
-                                                         "plot " + out.string() + " --width 50"}) {
+                                                         "plot " + out.string() + " --width 50",
+                                                         "plot " + out.string() + " --threads 0",
+                                                         "plot " + out.string() + " --threads 1.5"}) {
     const auto r = test::run_command(kForage + " " + args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     EXPECT_EQ(count_lines(r.out), 1) << args << ": " << r.out;

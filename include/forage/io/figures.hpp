@@ -53,9 +53,13 @@ std::string render_figure(Figure figure, ImageFormat format, const Scenario& sce
                           const FigureOptions& options = {});
 
 /// Writes <figure>.svg and <figure>.png into dir (which must exist) for each figure, each file
-/// whole (a temporary, then a rename).
+/// whole (a temporary, then a rename), several at once on executor (nullptr: one after another).
 void write_figures(const std::filesystem::path& dir, std::span<const Figure> figures, const Scenario& scenario,
-                   const Trace& trace, const FigureOptions& options = {});
+                   const Trace& trace, const FigureOptions& options = {}, Executor* executor = nullptr);
+/// The files write_figures() writes, as jobs for write_files(): each draws one file when run.
+/// The jobs hold what they draw from, but for scenario and trace, which must outlive them.
+std::vector<FileJob> figure_files(const std::filesystem::path& dir, std::span<const Figure> figures,
+                                  const Scenario& scenario, const Trace& trace, const FigureOptions& options = {});
 
 /// The memory figure: what robot `robot` (an index into trace.robots) believed when its run ended,
 /// its memory map (runs, as memory.csv has them) drawn over the arena by what each cell is to it

@@ -3,6 +3,7 @@
 // writes files whole (a temporary beside the target, then rename).
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "forage/io/provenance.hpp"
 #include "forage/metrics/metrics.hpp"
+#include "forage/sim/executor.hpp"
 #include "forage/sim/trace.hpp"
 #include "forage/world/scenario.hpp"
 
@@ -53,6 +55,17 @@ void write_memory_csv(std::ostream& out, std::span<const RobotMemory> memories);
 /// Throws std::runtime_error naming the path when it cannot.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+/// A file to write: where, and what makes its bytes.
+struct FileJob {
+  std::filesystem::path path;
+  std::function<std::string()> bytes;
+};
+/// Makes each job's bytes and writes them whole (write_file_atomic()), the jobs spread over
+/// executor's threads (nullptr: one after another, in order). Each file's bytes are the same
+/// either way. When jobs throw, the rest still run, and the error of the first in order of
+/// those that threw is thrown again.
+void write_files(std::span<const FileJob> jobs, Executor* executor = nullptr);
+
 /// A run directory while it is written. The files go to a fresh `.NAME.tmp.PID` beside the
 /// final place; commit() renames it into place (swapping it with an earlier run's directory,
 /// which is then removed), so a reader finds either a complete run directory or none, never a
@@ -82,11 +95,14 @@ class RunDirectory {
   bool committed_ = false;
 };
 
-/// What a run directory gets besides the trace: the robots' memories at the end (memory.csv) and
-/// the map figure's options (FigureOptions::scan_robot).
+/// What a run directory gets besides the trace: the robots' memories at the end (memory.csv),
+/// the map figure's options (FigureOptions::scan_robot), and the threads its files are made on.
 struct RunExtras {
   std::span<const RobotMemory> memories;
   std::string scan_robot;  ///< "" = none
+  /// The files are made and written on it, several at once (write_files()); nullptr: one after
+  /// another. The same bytes either way.
+  Executor* executor = nullptr;
 };
 
 /// Writes the files of a run (as below) into run.staging(), then commits it.

@@ -33,19 +33,20 @@ void check(cairo_status_t status, std::string_view what) {
   }
 }
 
-/// cairo names the SVG's page group after a process-wide surface counter ("surface1076"): the
-/// ids are renumbered in order of appearance.
-void stable_surface_ids(std::string& svg) {
+/// cairo names the SVG's page group and its images after process-wide counters ("surface1076",
+/// "image7"), which count what other figures drew before, on any thread: the ids of each kind
+/// are renumbered in order of appearance.
+void stable_ids(std::string& svg, std::string_view kind) {
   std::vector<std::string> seen;
   std::string out;
   out.reserve(svg.size());
   std::size_t from = 0;
-  for (std::size_t at; (at = svg.find("surface", from)) != std::string::npos;) {
-    std::size_t end = at + 7;
+  for (std::size_t at; (at = svg.find(kind, from)) != std::string::npos;) {
+    std::size_t end = at + kind.size();
     while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
     out.append(svg, from, end - from);
-    if (end > at + 7 && at > 0 && (svg[at - 1] == '"' || svg[at - 1] == '#')) {
-      const std::string number = svg.substr(at + 7, end - at - 7);
+    if (end > at + kind.size() && at > 0 && (svg[at - 1] == '"' || svg[at - 1] == '#')) {
+      const std::string number = svg.substr(at + kind.size(), end - at - kind.size());
       auto it = std::find(seen.begin(), seen.end(), number);
       if (it == seen.end()) it = seen.insert(seen.end(), number);
       out.resize(out.size() - number.size());
@@ -87,7 +88,10 @@ std::string render_canvas(bool svg, int width, int height, const std::function<v
   }
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), what);
-  if (svg) stable_surface_ids(bytes);
+  if (svg) {
+    stable_ids(bytes, "surface");
+    stable_ids(bytes, "image");
+  }
   return bytes;
 }
 

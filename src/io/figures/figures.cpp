@@ -1115,14 +1115,24 @@ std::string write_memory_figure(const std::filesystem::path& dir, const Scenario
   return stem;
 }
 
-void write_figures(const std::filesystem::path& dir, std::span<const Figure> figures, const Scenario& scenario,
-                   const Trace& trace, const FigureOptions& options) {
-  const RunView run = prepare(scenario, trace, options.scan_robot);
+std::vector<FileJob> figure_files(const std::filesystem::path& dir, std::span<const Figure> figures,
+                                  const Scenario& scenario, const Trace& trace, const FigureOptions& options) {
+  // One view for every file: it is read, never written, by the jobs at once.
+  const auto run = std::make_shared<const RunView>(prepare(scenario, trace, options.scan_robot));
+  std::vector<FileJob> jobs;
   for (Figure f : figures) {
     const std::string stem(to_string(f));
-    write_file_atomic(dir / (stem + ".svg"), render(run, f, ImageFormat::Svg, options));
-    write_file_atomic(dir / (stem + ".png"), render(run, f, ImageFormat::Png, options));
+    for (ImageFormat format : {ImageFormat::Svg, ImageFormat::Png}) {
+      jobs.push_back({dir / (stem + (format == ImageFormat::Svg ? ".svg" : ".png")),
+                      [run, f, format, options] { return render(*run, f, format, options); }});
+    }
   }
+  return jobs;
+}
+
+void write_figures(const std::filesystem::path& dir, std::span<const Figure> figures, const Scenario& scenario,
+                   const Trace& trace, const FigureOptions& options, Executor* executor) {
+  write_files(figure_files(dir, figures, scenario, trace, options), executor);
 }
 
 }  // namespace forage::io

@@ -2,6 +2,7 @@
 #include "forage/io/scenario_loader.hpp"
 #include "forage/planning/memory_map.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <array>
@@ -35,14 +36,22 @@ void write_trajectory_csv(std::ostream& out, const Trace& trace) {
   std::vector<std::string> names;  // as CSV fields: a robot named "r,1" is quoted
   for (const RobotTrace& r : trace.robots) names.push_back(csv_field(r.name));
   fmt::memory_buffer buf;
+  // A mode is a planner's static string, as a CSV field: a plugin's might hold a comma too.
+  // Consecutive rows mostly share it.
+  std::string_view mode;
+  std::string mode_field = csv_field(mode);
   for (std::size_t k = 0; k < ticks; ++k) {
     for (std::size_t i = 0; i < trace.robots.size(); ++i) {
       const RobotTrace& r = trace.robots[i];
       if (k >= r.samples.size()) continue;
       const Sample& s = r.samples[k];
-      // A mode is a planner's static string: a plugin's might hold a comma too.
-      fmt::format_to(std::back_inserter(buf), "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", names[i], s.t,
-                     s.pose.position.x, s.pose.position.y, s.pose.yaw, s.v_left, s.v_right, csv_field(s.mode));
+      if (s.mode != mode) {
+        mode = s.mode;
+        mode_field = csv_field(mode);
+      }
+      // The format compiled: parsed once, not for each of the millions of rows of a swarm's run.
+      fmt::format_to(std::back_inserter(buf), FMT_COMPILE("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n"), names[i],
+                     s.t, s.pose.position.x, s.pose.position.y, s.pose.yaw, s.v_left, s.v_right, mode_field);
     }
     if (buf.size() > (1u << 16)) {
       out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
@@ -388,25 +397,53 @@ void RunDirectory::commit() {
   committed_ = true;
 }
 
+void write_files(std::span<const FileJob> jobs, Executor* executor) {
+  std::vector<std::exception_ptr> errors(jobs.size());
+  auto make = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      try {
+        write_file_atomic(jobs[k].path, jobs[k].bytes());
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  if (executor != nullptr) executor->parallel_for(jobs.size(), make);
+  else make(0, jobs.size());
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
 void write_run_directory(RunDirectory& run, std::string_view scenario_text, const Scenario& scenario,
                          const Trace& trace, const RunSummary& summary, const Provenance& provenance,
                          const RunExtras& extras) {
   const fs::path& dir = run.staging();
-  auto write = [&](const char* name, auto&& writer) {
-    std::ostringstream s;
-    writer(s);
-    write_file_atomic(dir / name, s.str());
+  auto streamed = [&](const char* name, auto writer) {
+    return FileJob{dir / name, [writer] {
+                     std::ostringstream s;
+                     writer(s);
+                     return std::move(s).str();
+                   }};
   };
-  write("trajectory.csv", [&](std::ostream& s) { write_trajectory_csv(s, trace); });
-  write_figures(dir, kAllFigures, scenario, trace, {.scan_robot = extras.scan_robot});
+  // The largest first, so that the last to start are small: at 1,000 robots for 120 s the
+  // trajectory is 170 MB and the viewer 73 MB.
+  std::vector<FileJob> jobs;
+  jobs.push_back(streamed("trajectory.csv", [&](std::ostream& s) { write_trajectory_csv(s, trace); }));
+  jobs.push_back(streamed("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); }));
+  for (FileJob& f : figure_files(dir, kAllFigures, scenario, trace, {.scan_robot = extras.scan_robot})) {
+    jobs.push_back(std::move(f));
+  }
   const bool scans = std::any_of(trace.robots.begin(), trace.robots.end(), [](const RobotTrace& r) { return !r.scans.empty(); });
-  if (scans) write("scans.csv", [&](std::ostream& s) { write_scans_csv(s, trace); });
-  if (!extras.memories.empty()) write("memory.csv", [&](std::ostream& s) { write_memory_csv(s, extras.memories); });
-  write("viewer.html", [&](std::ostream& s) { write_viewer_html(s, scenario, trace); });
-  write_file_atomic(dir / "scenario.yaml", scenario_yaml(resolved_scenario(scenario)));
-  write_file_atomic(dir / "scenario.given.yaml", with_absolute_grid_paths(scenario_text, scenario));
+  if (scans) jobs.push_back(streamed("scans.csv", [&](std::ostream& s) { write_scans_csv(s, trace); }));
+  if (!extras.memories.empty()) {
+    jobs.push_back(streamed("memory.csv", [&](std::ostream& s) { write_memory_csv(s, extras.memories); }));
+  }
+  jobs.push_back({dir / "scenario.yaml", [&] { return scenario_yaml(resolved_scenario(scenario)); }});
+  jobs.push_back({dir / "scenario.given.yaml", [&] { return with_absolute_grid_paths(scenario_text, scenario); }});
+  write_files(jobs, extras.executor);
   // Last, though the directory appears whole: a summary.json present still means complete.
-  write("summary.json", [&](std::ostream& s) { write_summary_json(s, summary, scenario, provenance); });
+  write_files(std::array{streamed("summary.json", [&](std::ostream& s) { write_summary_json(s, summary, scenario, provenance); })});
   run.commit();
 }
 
