@@ -129,6 +129,18 @@ std::size_t SwbfoPlanner::memory_bytes() const {
          last_candidates_.capacity() * sizeof(Vec2);
 }
 
+void SwbfoPlanner::finished() {
+  // Swapped with empty ones, not cleared: clear() keeps the capacity.
+  field_ = GoalField{};
+  field_valid_ = false;
+  std::unordered_set<std::uint64_t>().swap(way_cells_);
+  std::vector<MapCell>().swap(way_flags_);
+  std::vector<WayTile>().swap(way_tiles_);
+  std::vector<std::uint64_t>().swap(changed_);
+  changed_checked_ = 0;
+  std::vector<Vec2>().swap(last_candidates_);
+}
+
 void SwbfoPlanner::remember(const Observation& obs, std::vector<MapCell>& fresh) {
   const Vec2 p = obs.pose.position;
   const std::size_t before = fresh.size();

@@ -174,6 +174,8 @@ bool Simulation::step() {
     RobotAgent& a = agents_[running[k]];
     const std::uint32_t i = bodies_.robot_of(running[k]);
     record_outcome(a, i, trace_, scenario_, world_, t_, t_prev, tick_, record_every_);
+    // Its run has ended: its planner may free what only planning needs (a swarm runs on).
+    if (a.status != RobotStatus::Running && a.planner) a.planner->finished();
     // The scan this tick was planned from, cast at t_prev: on the period from t = 0, and the
     // robot's last.
     if (keep_scans && ((tick_ - 1) % options_.scan_every == 0 || a.status != RobotStatus::Running)) {

@@ -434,5 +434,28 @@ TEST(MemoryBound, ASwbfoRobotsBytesStayBoundedOnALongRun) {
   EXPECT_LT(most, std::size_t{50 * 8 * 1200 + GoalField::kMaxSide * GoalField::kMaxSide * 9});
 }
 
+TEST(MemoryBound, ARobotThatHasArrivedFreesItsField) {
+  // A robot that has reached its goal plans no more: its field goes, its map stays (what it
+  // believed, for memory.csv).
+  Scenario s;
+  s.name = "arrive";
+  s.bounds = {{0.0, 0.0}, {120.0, 60.0}};
+  s.robots.push_back({.name = "r", .start = {10.0, 30.0}, .goal = Vec2{110.0, 30.0}});
+  for (double x = 30.0; x < 100.0; x += 20.0) s.obstacles.push_back({Circle{{x, 30.0}, 3.0}, {}});
+  s.sim.max_time = 300.0;
+  Simulation sim(s);
+  std::size_t before = 0;
+  while (sim.step()) before = sim.planner_memory_bytes();
+  ASSERT_EQ(sim.trace().robots[0].status, RobotStatus::Reached);
+  const std::size_t after = sim.planner_memory_bytes();
+  // The field covers the arena (480 x 240 cells at 0.25 m, 9 bytes each, about 1 MB); the map
+  // the cells the robot saw (a tile of 1 KB per 32 x 32 cells).
+  EXPECT_GT(before, std::size_t{500000});
+  EXPECT_LT(after, before / 4) << before << " -> " << after;
+  const std::vector<RobotMemory> memories = sim.memories();
+  ASSERT_EQ(memories.size(), 1u);
+  EXPECT_GT(memories[0].cells.size(), std::size_t{10000});
+}
+
 }  // namespace
 }  // namespace forage

@@ -7,6 +7,7 @@
 #include "forage/generators/generators.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/metrics/metrics.hpp"
+#include "forage/planning/registry.hpp"
 #include "test_support.hpp"
 
 namespace forage {
@@ -135,6 +136,84 @@ TEST(Simulation, DefaultRecordEveryKeepsATraceWithinItsBudget) {
   EXPECT_TRUE(check_physical_validity(s, make_world(s), a).empty());
   const auto v = check_physical_validity(s, make_world(s), b);
   EXPECT_TRUE(v.empty()) << v.front().robot << " at " << v.front().t << ": " << v.front().what;
+}
+
+/// Heads straight for its goal, and logs when it was stepped and when told its run ended.
+struct FinishLog {
+  std::vector<double> last_step;    // by robot: the time of its last step
+  std::vector<double> finished_at;  // by robot: the last step's time when finished() came
+  std::vector<int> finished;        // by robot: the calls of finished()
+  std::vector<int> steps_after;     // by robot: steps after finished()
+};
+FinishLog* g_finish_log = nullptr;
+
+class FinishLoggingPlanner : public LocalPlanner {
+ public:
+  explicit FinishLoggingPlanner(std::uint32_t robot) : robot_(robot) {}
+  std::string_view name() const override { return "test-finish-log"; }
+  PlanStep step(const Observation& obs) override {
+    g_finish_log->last_step[robot_] = obs.t;
+    if (g_finish_log->finished[robot_] > 0) ++g_finish_log->steps_after[robot_];
+    PlanStep out;
+    out.target = obs.goal;
+    out.mode = "go";
+    return out;
+  }
+  void finished() override {
+    ++g_finish_log->finished[robot_];
+    g_finish_log->finished_at[robot_] = g_finish_log->last_step[robot_];
+  }
+
+ private:
+  std::uint32_t robot_;
+};
+
+// A planner is told once that its robot's run has ended, whether it reached or not, and is not
+// stepped again: what lets swbfo free its field while the swarm runs on.
+TEST(Simulation, APlannerIsToldOnceWhenItsRobotsRunEnds) {
+  static const bool registered = [] {
+    register_planner({.name = "test-finish-log",
+                      .summary = "heads for its goal, logging finished()",
+                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
+                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
+                        return std::make_unique<FinishLoggingPlanner>(c.robot_index);
+                      }});
+    return true;
+  }();
+  (void)registered;
+  // Three robots reach at different times; the fourth drives into a wall; the fifth, far from
+  // its goal, is still driving at max_time.
+  Scenario s = open_field({{.name = "a", .start = {0.0, 30.0}},
+                           {.name = "b", .start = {0.0, 0.0}},
+                           {.name = "c", .start = {20.0, -30.0}},
+                           {.name = "d", .start = {-40.0, -40.0}, .goal = Vec2{-40.0, -20.0}},
+                           {.name = "e", .start = {45.0, -45.0}, .goal = Vec2{-45.0, 45.0}}});
+  s.obstacles.push_back({.shape = Wall{{{-48.0, -30.0}, {-32.0, -30.0}}, 1.0}, .velocity = {}});
+  s.planner.name = "test-finish-log";
+  s.sim.max_time = 50.0;  // c reaches at 35.7 s, e would at 62.9 s
+  validate(s);
+  constexpr std::size_t n = 5;
+  FinishLog log{.last_step = std::vector<double>(n, -1.0),
+                .finished_at = std::vector<double>(n, -1.0),
+                .finished = std::vector<int>(n, 0),
+                .steps_after = std::vector<int>(n, 0)};
+  g_finish_log = &log;
+  Simulation sim(s);
+  const Trace& trace = sim.run();
+  g_finish_log = nullptr;
+  std::vector<RobotStatus> statuses;
+  for (std::size_t i = 0; i < n; ++i) {
+    const RobotTrace& r = trace.robots[i];
+    statuses.push_back(r.status);
+    EXPECT_EQ(log.finished[i], 1) << r.name;
+    EXPECT_EQ(log.steps_after[i], 0) << r.name;
+    // Told in the tick that ended it: its last step was planned one tick before its end.
+    EXPECT_NEAR(log.finished_at[i], r.end_time - s.sim.dt, 1e-9) << r.name;
+  }
+  EXPECT_EQ(statuses, (std::vector<RobotStatus>{RobotStatus::Reached, RobotStatus::Reached, RobotStatus::Reached,
+                                                RobotStatus::Collided, RobotStatus::Timeout}));
+  EXPECT_LT(trace.robots[0].end_time, trace.robots[1].end_time);
+  EXPECT_LT(trace.robots[1].end_time, trace.robots[2].end_time);
 }
 
 TEST(PhysicalValidity, FlagsAnImpossibleTrace) {

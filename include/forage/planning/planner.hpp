@@ -55,6 +55,10 @@ class LocalPlanner {
   virtual const MemoryMap* memory() const { return nullptr; }
   /// The bytes the planner holds beyond its own object (maps, fields), for the benchmarks.
   virtual std::size_t memory_bytes() const { return 0; }
+  /// Called once, when the robot's run has ended (reached, stuck, collided, ...): step() is not
+  /// called again. A planner may free what only planning needs; memory() must still answer.
+  /// In a swarm that runs on, a robot that has arrived should not hold its fields to the end.
+  virtual void finished() {}
 };
 
 }  // namespace forage

@@ -86,6 +86,8 @@ class SwbfoPlanner final : public LocalPlanner {
   /// The memory map, with memory 1.
   const MemoryMap* memory() const override { return params_.memory != 0.0 ? &map_ : nullptr; }
   std::size_t memory_bytes() const override;
+  /// Frees the field and what it was checked against; the map is kept, for memory().
+  void finished() override;
 
  private:
   PlanStep forage(const Observation& obs);
