@@ -71,7 +71,9 @@ class Planner:
     ``step(observation)``, which returns where to go: a target ``(x, y)``, or a
     ``forage.PlanStep`` (target and max_speed, or wheel_speeds ``(left, right)``; status,
     mode, virtual obstacles). step() may be called from a thread other than the one that
-    started the run (a bench), always with the GIL held.
+    started the run (a bench), always with the GIL held. ``finished()`` is called once, in the
+    tick the robot's run ends (reached, stuck, collided, timed out); step() is not called
+    after it. A planner that holds much for planning only may let it go there.
     """
 
     def __init__(self, params: Mapping[str, float], context: PlannerContext):
@@ -80,6 +82,9 @@ class Planner:
 
     def step(self, observation: Observation):  # pragma: no cover - the subclass's
         raise NotImplementedError(f"{type(self).__name__}.step(observation)")
+
+    def finished(self) -> None:
+        """The robot's run has ended: nothing to do by default."""
 
 
 class Param(NamedTuple):

@@ -152,11 +152,13 @@ PlanStep to_plan_step(const py::handle& r, const Observation& obs) {
 class PythonPlanner final : public LocalPlanner {
  public:
   PythonPlanner(std::string_view name, py::object instance)
-      : name_(name), instance_(std::move(instance)), step_(instance_.attr("step")) {}
+      : name_(name), instance_(std::move(instance)), step_(instance_.attr("step")),
+        finished_(py::getattr(instance_, "finished", py::none())) {}
   ~PythonPlanner() override {
     // The run may end on any thread, with or without the GIL.
     py::gil_scoped_acquire gil;
     step_ = py::object();
+    finished_ = py::object();
     instance_ = py::object();
   }
   PythonPlanner(const PythonPlanner&) = delete;
@@ -172,12 +174,18 @@ class PythonPlanner final : public LocalPlanner {
     return s;
   }
 
+  void finished() override {
+    py::gil_scoped_acquire gil;
+    if (!finished_.is_none()) finished_();
+  }
+
   void set_robot(std::uint32_t robot) { robot_ = robot; }
 
  private:
   std::string_view name_;  // the registry's copy, never removed
   py::object instance_;
   py::object step_;
+  py::object finished_;  // the instance's finished(), None when it has none
   std::uint32_t robot_ = 0;
 };
 

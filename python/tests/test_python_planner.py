@@ -148,6 +148,44 @@ def test_one_instance_per_robot_with_its_context(thesis):
     assert len(r.trajectories) == 6
 
 
+class Finishes(forage.Planner):
+    """Straight at the goal; logs its steps and the call of finished()."""
+
+    log = {}
+
+    def __init__(self, params, context):
+        super().__init__(params, context)
+        self.last_step = None
+        self.done = 0
+        self.steps_after = 0
+
+    def step(self, obs):
+        self.last_step = obs.t
+        if self.done:
+            self.steps_after += 1
+        return obs.goal
+
+    def finished(self):
+        self.done += 1
+        Finishes.log[self.context.robot_index] = self
+
+
+forage.register_planner("py-finishes", Finishes)
+
+
+def test_a_python_planner_is_told_once_when_its_run_ends(thesis):
+    Finishes.log = {}
+    r = forage.run(thesis / "swarm-sharing.yaml", planner="py-finishes", threads=2)
+    robots = r.summary["robots"]
+    assert sorted(Finishes.log) == list(range(len(robots)))
+    dt = forage.load_scenario(thesis / "swarm-sharing.yaml").sim.dt
+    for i, robot in enumerate(robots):
+        p = Finishes.log[i]
+        assert p.done == 1 and p.steps_after == 0, robot["name"]
+        # In the tick that ended it: its last step was planned a tick before its end.
+        assert p.last_step == pytest.approx(robot["time"] - dt, abs=1e-9), robot["name"]
+
+
 class Raises(forage.Planner):
     def step(self, obs):
         if obs.t > 1.0:
