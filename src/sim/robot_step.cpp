@@ -304,6 +304,15 @@ void plan(RobotAgent& a, std::uint32_t i, const Scenario& scenario, const World&
   }
   const std::uint32_t robot = bodies.robot_of(i);  // what the board knows it by
   a.known_vos.around(board, robot, a.state.pose.position, scenario.sensor.range, virtual_obstacles);
+  // A virtual obstacle marks a local minimum of the cost towards its robot's goal: towards
+  // another goal it is no trap, only a repulsion where there is nothing, which makes new minima
+  // (on a 100-robot generated world, memory 0, 19 robots of 100 reached with every robot's, 59
+  // with those of its own goal). A robot takes in those of the robots whose goal is its own,
+  // within the goal tolerance; its own are among them.
+  const double same_goal = scenario.goal_tolerance();
+  std::erase_if(virtual_obstacles, [&](const VirtualObstacle& v) {
+    return v.robot < scenario.robots.size() && distance(scenario.goal_of(v.robot), a.goal) > same_goal;
+  });
   const Observation obs{.t = t,
                         .pose = a.state.pose,
                         .velocity = a.velocity(),

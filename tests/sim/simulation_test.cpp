@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <sstream>
 
 #include "forage/generators/generators.hpp"
@@ -214,6 +215,85 @@ TEST(Simulation, APlannerIsToldOnceWhenItsRobotsRunEnds) {
                                                 RobotStatus::Collided, RobotStatus::Timeout}));
   EXPECT_LT(trace.robots[0].end_time, trace.robots[1].end_time);
   EXPECT_LT(trace.robots[1].end_time, trace.robots[2].end_time);
+}
+
+/// Stands still; robot 0 drops a virtual obstacle at its first step. Every robot logs the most
+/// virtual obstacles it was given in a step, by their creator.
+std::vector<std::set<std::uint32_t>>* g_vo_log = nullptr;
+
+class DropsAVirtualObstacle : public LocalPlanner {
+ public:
+  explicit DropsAVirtualObstacle(std::uint32_t robot) : robot_(robot) {}
+  std::string_view name() const override { return "test-drops-vo"; }
+  PlanStep step(const Observation& obs) override {
+    for (const VirtualObstacle& v : obs.virtual_obstacles) (*g_vo_log)[robot_].insert(v.robot);
+    PlanStep out;
+    out.target = obs.pose.position;
+    out.mode = "stand";
+    if (robot_ == 0 && !dropped_) {
+      out.proposed.push_back({.center = obs.pose.position + Vec2{3.0, 0.0}, .radius = 1.0});
+      dropped_ = true;
+    }
+    return out;
+  }
+
+ private:
+  std::uint32_t robot_;
+  bool dropped_ = false;
+};
+
+// A virtual obstacle marks a local minimum towards its robot's goal: it is shared with the
+// robots whose goal is the same (within the goal tolerance), not with one heading elsewhere,
+// and with no one when sharing is off.
+TEST(Simulation, VirtualObstaclesAreSharedWithTheRobotsOfTheSameGoal) {
+  static const bool registered = [] {
+    register_planner({.name = "test-drops-vo",
+                      .summary = "stands; robot 0 drops a virtual obstacle",
+                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
+                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
+                        return std::make_unique<DropsAVirtualObstacle>(c.robot_index);
+                      }});
+    return true;
+  }();
+  (void)registered;
+  for (const bool share : {true, false}) {
+    // a's goal; b's, a metre off it (within the 2 m tolerance); c's, across the field.
+    Scenario s = open_field({{.name = "a", .start = {0.0, 0.0}},
+                             {.name = "b", .start = {0.0, 4.0}, .goal = Vec2{1.0, 40.0}},
+                             {.name = "c", .start = {4.0, 0.0}, .goal = Vec2{0.0, -40.0}}});
+    s.planner.name = "test-drops-vo";
+    s.swarm.share = share;
+    s.sim.max_time = 1.0;
+    validate(s);
+    std::vector<std::set<std::uint32_t>> seen(3);
+    g_vo_log = &seen;
+    Simulation sim(s);
+    const Trace& trace = sim.run();
+    g_vo_log = nullptr;
+    ASSERT_EQ(trace.virtual_obstacles.size(), 1u);
+    EXPECT_EQ(seen[0], (std::set<std::uint32_t>{0})) << "share " << share;
+    EXPECT_EQ(seen[1], share ? std::set<std::uint32_t>{0} : std::set<std::uint32_t>{}) << "share " << share;
+    EXPECT_EQ(seen[2], std::set<std::uint32_t>{}) << "share " << share;
+  }
+}
+
+// In the generated swarm world every robot has a goal of its own, so with memory 0 the robots
+// place virtual obstacles, but sharing them changes nothing: share on and off drive the same
+// trajectories (before, on a 100-robot world, 19 robots reached sharing, 59 not).
+TEST(Simulation, RobotsOfDifferentGoalsShareNoVirtualObstacle) {
+  Scenario s = generate_swarm(5, 100);
+  s.robots.resize(10);  // its planner is swbfo, memory 0
+  s.sim.max_time = 40.0;
+  validate(s);
+  std::string csv[2];
+  for (const bool share : {true, false}) {
+    s.swarm.share = share;
+    Simulation sim(s);
+    const Trace& trace = sim.run();
+    if (share) EXPECT_GE(trace.virtual_obstacles.size(), 5u);
+    csv[share ? 0 : 1] = csv_of(trace);
+  }
+  EXPECT_TRUE(csv[0] == csv[1]);
 }
 
 TEST(PhysicalValidity, FlagsAnImpossibleTrace) {

@@ -109,7 +109,8 @@ struct Observation {
   /// ray order.
   LaserScan scan;
   std::span<const Vec2> hit_points;
-  /// The virtual obstacles this robot knows of whose rim lies within the sensor range.
+  /// The virtual obstacles this robot knows of whose rim lies within the sensor range: its own,
+  /// and, shared, those of the robots whose goal is its own (docs/scenario_format.md, swarm).
   std::span<const VirtualObstacle> virtual_obstacles;
   /// Every map cell the swarm has shared with this robot, in the order it learnt them (its own
   /// among them). The list only grows, so a planner may remember how far it has read.
