@@ -139,6 +139,21 @@ TEST(Simulation, DefaultRecordEveryKeepsATraceWithinItsBudget) {
   EXPECT_TRUE(v.empty()) << v.front().robot << " at " << v.front().t << ": " << v.front().what;
 }
 
+/// Registers planner P, built from its robot's index, under name: once, however many tests ask.
+template <class P>
+void register_indexed_planner(const std::string& name, const std::string& summary) {
+  static const bool registered = [&] {
+    register_planner({.name = name,
+                      .summary = summary,
+                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
+                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
+                        return std::make_unique<P>(c.robot_index);
+                      }});
+    return true;
+  }();
+  (void)registered;
+}
+
 /// Heads straight for its goal, and logs when it was stepped and when told its run ended.
 struct FinishLog {
   std::vector<double> last_step;    // by robot: the time of its last step
@@ -172,16 +187,7 @@ class FinishLoggingPlanner : public LocalPlanner {
 // A planner is told once that its robot's run has ended, whether it reached or not, and is not
 // stepped again: what lets swbfo free its field while the swarm runs on.
 TEST(Simulation, APlannerIsToldOnceWhenItsRobotsRunEnds) {
-  static const bool registered = [] {
-    register_planner({.name = "test-finish-log",
-                      .summary = "heads for its goal, logging finished()",
-                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
-                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
-                        return std::make_unique<FinishLoggingPlanner>(c.robot_index);
-                      }});
-    return true;
-  }();
-  (void)registered;
+  register_indexed_planner<FinishLoggingPlanner>("test-finish-log", "heads for its goal, logging finished()");
   // Three robots reach at different times; the fourth drives into a wall; the fifth, far from
   // its goal, is still driving at max_time.
   Scenario s = open_field({{.name = "a", .start = {0.0, 30.0}},
@@ -246,16 +252,7 @@ class DropsAVirtualObstacle : public LocalPlanner {
 // robots whose goal is the same (within the goal tolerance), not with one heading elsewhere,
 // and with no one when sharing is off.
 TEST(Simulation, VirtualObstaclesAreSharedWithTheRobotsOfTheSameGoal) {
-  static const bool registered = [] {
-    register_planner({.name = "test-drops-vo",
-                      .summary = "stands; robot 0 drops a virtual obstacle",
-                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
-                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
-                        return std::make_unique<DropsAVirtualObstacle>(c.robot_index);
-                      }});
-    return true;
-  }();
-  (void)registered;
+  register_indexed_planner<DropsAVirtualObstacle>("test-drops-vo", "stands; robot 0 drops a virtual obstacle");
   for (const bool share : {true, false}) {
     // a's goal; b's, a metre off it (within the 2 m tolerance); c's, across the field.
     Scenario s = open_field({{.name = "a", .start = {0.0, 0.0}},
