@@ -73,7 +73,9 @@ class VirtualObstacleBoard {
 ///   both are in the world (none = unlimited; then delivery needs no creator).
 /// With sharing, no range and no latency, every robot knows everything at every tick: the board
 /// then keeps one list of virtual obstacles and one map layer for all, so its memory does not
-/// grow with the number of robots.
+/// grow with the number of robots. Of the virtual obstacles a robot knows, it plans with those of
+/// the robots whose goal is its own (plan(), sim/robot_step.hpp): the board delivers by the
+/// communication model only.
 class LocalBoard final : public VirtualObstacleBoard {
  public:
   LocalBoard(const SwarmParams& params, std::size_t robots);
