@@ -139,16 +139,15 @@ TEST(Simulation, DefaultRecordEveryKeepsATraceWithinItsBudget) {
   EXPECT_TRUE(v.empty()) << v.front().robot << " at " << v.front().t << ": " << v.front().what;
 }
 
-/// Registers planner P, built from its robot's index, under name: once, however many tests ask.
+/// The test planners have no parameters.
+struct NoParams {};
+
+/// Registers planner P (built from NoParams and its context) under name: once, however many
+/// tests ask.
 template <class P>
-void register_indexed_planner(const std::string& name, const std::string& summary) {
+void register_test_planner(const std::string& name, const std::string& summary) {
   static const bool registered = [&] {
-    register_planner({.name = name,
-                      .summary = summary,
-                      .describe = [](const PlannerConfig&, const Scale&) { return std::vector<ParamInfo>{}; },
-                      .make = [](const PlannerConfig&, const PlannerContext& c) -> std::unique_ptr<LocalPlanner> {
-                        return std::make_unique<P>(c.robot_index);
-                      }});
+    register_planner(planner_registration<NoParams, P>(name, summary, std::span<const ParamSpec<NoParams>>()));
     return true;
   }();
   (void)registered;
@@ -165,7 +164,7 @@ FinishLog* g_finish_log = nullptr;
 
 class FinishLoggingPlanner : public LocalPlanner {
  public:
-  explicit FinishLoggingPlanner(std::uint32_t robot) : robot_(robot) {}
+  FinishLoggingPlanner(NoParams, const PlannerContext& c) : robot_(c.robot_index) {}
   std::string_view name() const override { return "test-finish-log"; }
   PlanStep step(const Observation& obs) override {
     g_finish_log->last_step[robot_] = obs.t;
@@ -187,7 +186,7 @@ class FinishLoggingPlanner : public LocalPlanner {
 // A planner is told once that its robot's run has ended, whether it reached or not, and is not
 // stepped again: what lets swbfo free its field while the swarm runs on.
 TEST(Simulation, APlannerIsToldOnceWhenItsRobotsRunEnds) {
-  register_indexed_planner<FinishLoggingPlanner>("test-finish-log", "heads for its goal, logging finished()");
+  register_test_planner<FinishLoggingPlanner>("test-finish-log", "heads for its goal, logging finished()");
   // Three robots reach at different times; the fourth drives into a wall; the fifth, far from
   // its goal, is still driving at max_time.
   Scenario s = open_field({{.name = "a", .start = {0.0, 30.0}},
@@ -229,7 +228,7 @@ std::vector<std::set<std::uint32_t>>* g_vo_log = nullptr;
 
 class DropsAVirtualObstacle : public LocalPlanner {
  public:
-  explicit DropsAVirtualObstacle(std::uint32_t robot) : robot_(robot) {}
+  DropsAVirtualObstacle(NoParams, const PlannerContext& c) : robot_(c.robot_index) {}
   std::string_view name() const override { return "test-drops-vo"; }
   PlanStep step(const Observation& obs) override {
     for (const VirtualObstacle& v : obs.virtual_obstacles) (*g_vo_log)[robot_].insert(v.robot);
@@ -252,7 +251,7 @@ class DropsAVirtualObstacle : public LocalPlanner {
 // robots whose goal is the same (within the goal tolerance), not with one heading elsewhere,
 // and with no one when sharing is off.
 TEST(Simulation, VirtualObstaclesAreSharedWithTheRobotsOfTheSameGoal) {
-  register_indexed_planner<DropsAVirtualObstacle>("test-drops-vo", "stands; robot 0 drops a virtual obstacle");
+  register_test_planner<DropsAVirtualObstacle>("test-drops-vo", "stands; robot 0 drops a virtual obstacle");
   for (const bool share : {true, false}) {
     // a's goal; b's, a metre off it (within the 2 m tolerance); c's, across the field.
     Scenario s = open_field({{.name = "a", .start = {0.0, 0.0}},
