@@ -35,7 +35,6 @@ double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-
 /// One run: the scenario as run, its trace and summary, and when it ran.
 struct RunResult {
   Scenario scenario;
