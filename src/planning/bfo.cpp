@@ -307,7 +307,20 @@ void Forager::reset() {
 }
 
 PlanStep Forager::step(const Observation& obs, bool& trapped) {
-  return step(obs, trapped, [&](Rng& rng) { return bfo_forage(obs, params_, scale_, rng); });
+  return step(obs, trapped, [&](const Observation& o, Rng& rng) { return bfo_forage(o, params_, scale_, rng); });
+}
+
+bool Forager::held_by_traffic(const Observation& obs, const Chooser& choose, const Rng& rng) const {
+  thread_local std::vector<SensedObstacle> still;
+  still.clear();
+  for (const SensedObstacle& o : obs.obstacles) {
+    if (!is_moving(o)) still.push_back(o);
+  }
+  if (still.size() == obs.obstacles.size()) return false;
+  Observation without = obs;
+  without.obstacles = still;
+  Rng again = rng;
+  return choose(without, again).has_value();
 }
 
 PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& choose) {
@@ -330,17 +343,18 @@ PlanStep Forager::step(const Observation& obs, bool& trapped, const Chooser& cho
     out.target = *target_;
     return out;
   }
-  target_ = choose(rng_);
+  const Rng before = rng_;
+  target_ = choose(obs, rng_);
   if (target_) {
     empty_attempts_ = 0;
     blocked_since_ = -1.0;
     out.target = *target_;
     return out;
   }
-  // Nothing admissible: hold still. A moving obstacle in the way may clear; a static trap will not.
+  // Nothing admissible: hold still. Traffic in the way may clear; a static trap will not.
   out.target = p;
   out.mode = "hold";
-  if (blocked_by_moving(obs, params.step, params.margin, scale_)) {
+  if (blocked_by_moving(obs, params.step, params.margin, scale_) || held_by_traffic(obs, choose, before)) {
     // Waiting is no place to be hit: what moves towards the robot is given way to.
     if (auto away = evade(obs, params.step, 0.5 * params.margin + 0.1 * obs.robot_radius, scale_)) {
       target_.reset();

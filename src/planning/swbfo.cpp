@@ -497,7 +497,7 @@ PlanStep SwbfoPlanner::descend(const Observation& obs) {
     return out;
   }
   bool trapped = false;
-  PlanStep out = forager_.step(obs, trapped, [&](Rng& rng) { return choose_down_field(obs, rng); });
+  PlanStep out = forager_.step(obs, trapped, [&](const Observation& o, Rng& rng) { return choose_down_field(o, rng); });
   out.max_speed = std::min({out.max_speed, regulated_speed(obs, context_.scale), stopping_speed(obs)});
   if (out.mode == "forage") out.mode = "descend";
   // A new field may turn the way round. Turning at speed sweeps the body sideways, along an

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "forage/generators/generators.hpp"
 #include "forage/metrics/metrics.hpp"
 #include "test_support.hpp"
 
@@ -50,6 +51,29 @@ TEST(SwbfoEscape, ACrowdSwapsSidesWithoutSeedingVirtualObstacles) {
   expect_all_reach(s, 5);
   Simulation sim(test::with_planner(s, "swbfo", 1));
   EXPECT_TRUE(sim.run().virtual_obstacles.empty());
+}
+
+TEST(SwbfoEscape, TheThesisMethodCrossesADenseSwarm) {
+  // The swarm benchmark's world at 100 robots, each bound for a goal of its own, under its own
+  // planner, swbfo memory 0. The robots ahead of a robot, a few metres off, leave it no
+  // admissible candidate long before any is near: counted as a trap, each such jam sent it back
+  // along its path with a virtual obstacle, and 36-53% of each world timed out. As traffic,
+  // waited for or given way to, 3-13% do (fifteenth pass, PERFORMANCE.md). At least 80% of
+  // every world must reach, and none may collide.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Scenario s = generate_swarm(seed, 100);
+    Simulation sim(s);
+    const Trace& trace = sim.run();
+    for (const Violation& v : check_physical_validity(s, sim.world(), trace)) {
+      ADD_FAILURE() << s.name << " " << v.robot << " t=" << v.t << ": " << v.what;
+    }
+    std::size_t reached = 0;
+    for (const RobotTrace& r : trace.robots) {
+      reached += r.status == RobotStatus::Reached ? 1 : 0;
+      EXPECT_NE(r.status, RobotStatus::Collided) << s.name << " " << r.name;
+    }
+    EXPECT_GE(reached, 80u) << s.name;
+  }
 }
 
 TEST(SwbfoEscape, ThreeRobotsThroughACombOfPockets) {

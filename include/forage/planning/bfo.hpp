@@ -105,13 +105,18 @@ std::optional<Vec2> bfo_forage(const Observation& obs, const BfoParams& params, 
 
 /// The foraging loop that `bfo` and `swbfo` share: it keeps its target until the robot is
 /// within half a step of it (or the target is no longer safe), then plans anew; with nothing
-/// admissible it holds still, waits up to wait_time for a moving obstacle in the way, and
-/// reports a trap after `patience` consecutive empty attempts.
+/// admissible it holds still, and reports a trap after `patience` consecutive empty attempts.
+/// But when what holds it is traffic, it first gives way to what moves towards it or waits, up
+/// to wait_time. Traffic: a moving obstacle within reach (blocked_by_moving), or moving
+/// obstacles alone, when the same candidates would leave one admissible without them. A
+/// crowd's Gaussians otherwise read as a local minimum a few metres before any robot is near.
 class Forager {
  public:
   Forager(const BfoParams& params, std::uint64_t seed, const Scale& scale);
-  /// Picks the next target, or none when nothing is admissible (bfo_forage, for `bfo`).
-  using Chooser = std::function<std::optional<Vec2>(Rng&)>;
+  /// Picks the next target for an observation, or none when nothing is admissible (bfo_forage,
+  /// for `bfo`). It may be asked twice a step, the second time with the same generator's state
+  /// and the moving obstacles left out, and must then draw the same candidates.
+  using Chooser = std::function<std::optional<Vec2>(const Observation&, Rng&)>;
   /// The step towards the next target; trapped is set with a hold when a trap is declared.
   PlanStep step(const Observation& obs, bool& trapped);
   /// The same loop with another choice of target (swbfo's memory mode).
@@ -120,6 +125,10 @@ class Forager {
   void reset();
 
  private:
+  /// True when obs senses a moving obstacle and choose, with rng as it was before this step's
+  /// choice, finds a target once the moving obstacles are left out.
+  bool held_by_traffic(const Observation& obs, const Chooser& choose, const Rng& rng) const;
+
   BfoParams params_;
   Rng rng_;
   Scale scale_;
