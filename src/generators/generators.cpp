@@ -427,9 +427,10 @@ Scenario generate_swarm(std::uint64_t seed, int size) {
   s.description = "Generated: forage generate swarm --seed " + std::to_string(seed) + " --size " +
                   std::to_string(size) + ". The swarm benchmark's world: " + std::to_string(size) +
                   " robots among random discs of radius 1-4 m, 5,000 a km^2, each goal at least a third of the side away. "
-                  "Its planner is the benchmark's, swbfo memory 0 (the thesis's method), under which many robots of "
-                  "so dense a swarm trap each other and time out (seed 5: 41 of 100, 747 of 1,000); --param "
-                  "memory=1, swbfo's default, maps its way and reaches every goal of seed 5 at 100 and 1,000 robots.";
+                  "Its planner is the benchmark's, swbfo memory 0 (the thesis's method), under which some robots of "
+                  "so dense a swarm meet traps they cannot leave and time out (seed 5: 13 of 100, 105 of 1,000); "
+                  "--param memory=1, swbfo's default, maps its way and reaches every goal of seed 5 at 100 and "
+                  "1,000 robots.";
   return s;
 }
 
