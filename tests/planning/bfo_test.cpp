@@ -176,51 +176,41 @@ TEST(Bfo, DeclaresStuckInFrontOfAWallAfterPatience) {
   EXPECT_EQ(steps, 5);  // default patience
 }
 
-TEST(Bfo, WaitsForAMovingObstacleInsteadOfGivingUp) {
-  OneDisc w({0.0, 0.0}, {0.0, 30.0}, Circle{{0.0, 2.0}, 0.6}, {0.5, 0.0});
-  w.sensed.kind = SensedKind::Robot;
-  BfoParams p;
-  p.w_obstacle = 0.001;  // a wide Gaussian: no candidate is admissible this close
-  BfoPlanner planner(p, {});
-  for (int k = 0; k < 50; ++k) {
-    w.obs.t = 0.05 * k;
-    const PlanStep s = planner.step(w.obs);
-    ASSERT_EQ(s.status, PlanStatus::Moving) << k;
-  }
-}
-
-TEST(Bfo, ARowOfRobotsBeyondItsReachIsTrafficNotATrap) {
-  // A row of discs 0.2 m apart, 3.5 m ahead: their Gaussians leave no candidate admissible,
-  // and none is within the reach at which a moving obstacle stands in the way
-  // (blocked_by_moving). Static discs are a trap, declared after patience. Robots are traffic:
-  // without them a candidate would be admissible, so the planner waits (wait_time) instead.
+TEST(Bfo, ARowOfRobotsIsTrafficNotATrap) {
+  // A row of discs 0.2 m apart ahead, their surfaces 1.5 m off (within the reach at which a
+  // moving obstacle stands in the way, blocked_by_moving) or 3.5 m (beyond it): either way
+  // their Gaussians leave no candidate admissible. Static discs are a trap, declared after
+  // patience. Robots are traffic, even beyond that reach: without them a candidate would be
+  // admissible, so the planner waits (wait_time) instead.
   const BfoParams p;
-  for (const bool robots : {false, true}) {
-    std::vector<Shape> discs;
-    for (double x = -8.4; x <= 8.5; x += 1.2) discs.push_back(Circle{{x, 4.0}, 0.5});
-    std::vector<SensedObstacle> sensed;
-    for (const Shape& d : discs) {
-      sensed.push_back({.kind = robots ? SensedKind::Robot : SensedKind::Obstacle, .shape = &d,
-                        .surface = closest_point(d, {0.0, 0.0})});
-    }
-    Observation obs;
-    obs.pose = {{0.0, 0.0}, 1.57};
-    obs.goal = {0.0, 30.0};
-    obs.obstacles = sensed;
-    ASSERT_FALSE(blocked_by_moving(obs, p.step, p.margin, Scale{}));
-    BfoPlanner planner(p, {});
-    int steps = 0;
-    PlanStep s;
-    do {
-      obs.t = 0.05 * steps++;
-      s = planner.step(obs);
-    } while (s.status == PlanStatus::Moving && steps < 100);
-    if (robots) {
-      EXPECT_EQ(s.status, PlanStatus::Moving);
-      EXPECT_EQ(s.mode, "wait");  // 5 s of the 10 s wait_time
-    } else {
-      EXPECT_EQ(s.status, PlanStatus::Stuck);
-      EXPECT_EQ(steps, 5);  // default patience
+  for (const double row : {2.0, 4.0}) {
+    for (const bool robots : {false, true}) {
+      std::vector<Shape> discs;
+      for (double x = -8.4; x <= 8.5; x += 1.2) discs.push_back(Circle{{x, row}, 0.5});
+      std::vector<SensedObstacle> sensed;
+      for (const Shape& d : discs) {
+        sensed.push_back({.kind = robots ? SensedKind::Robot : SensedKind::Obstacle, .shape = &d,
+                          .surface = closest_point(d, {0.0, 0.0})});
+      }
+      Observation obs;
+      obs.pose = {{0.0, 0.0}, 1.57};
+      obs.goal = {0.0, 30.0};
+      obs.obstacles = sensed;
+      ASSERT_EQ(blocked_by_moving(obs, p.step, p.margin, Scale{}), robots && row < 3.0) << row;
+      BfoPlanner planner(p, {});
+      int steps = 0;
+      PlanStep s;
+      do {
+        obs.t = 0.05 * steps++;
+        s = planner.step(obs);
+      } while (s.status == PlanStatus::Moving && steps < 100);
+      if (robots) {
+        EXPECT_EQ(s.status, PlanStatus::Moving) << row;
+        EXPECT_EQ(s.mode, "wait") << row;  // 5 s of the 10 s wait_time
+      } else {
+        EXPECT_EQ(s.status, PlanStatus::Stuck) << row;
+        EXPECT_EQ(steps, 5) << row;  // default patience
+      }
     }
   }
 }
