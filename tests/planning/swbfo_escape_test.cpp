@@ -58,7 +58,7 @@ TEST(SwbfoEscape, TheThesisMethodCrossesADenseSwarm) {
   // planner, swbfo memory 0. The robots ahead of a robot, a few metres off, leave it no
   // admissible candidate long before any is near: counted as a trap, each such jam sent it back
   // along its path with a virtual obstacle, and 36-53% of each world timed out. As traffic,
-  // waited for or given way to, 3-13% do (fifteenth pass, PERFORMANCE.md). At least 80% of
+  // waited for or given way to, 3-13% do (sixteenth pass, PERFORMANCE.md). At least 80% of
   // every world must reach, and none may collide.
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Scenario s = generate_swarm(seed, 100);
