@@ -276,6 +276,47 @@ TEST(Figures, ManyRobotsAndLongNames) {
   }
 }
 
+// Past kSwarmPlotRobots robots the distance plot draws the spread of the robots' distances and
+// the heading plot the robots its legend lists, so ten times the robots make about the same
+// file; up to it each robot is a line of its own, and the file grows with them.
+TEST(Figures, ASwarmsTimePlotsDrawItsSpreadNotEachRobot) {
+  auto svg_bytes = [](std::size_t robots, Figure f) {
+    HandRun h = hand_run(true);
+    h.trace.robots.clear();
+    for (std::size_t i = 0; i < robots; ++i) {
+      // 2,000 samples a robot, each its own way: its line outweighs the legend's text.
+      RobotTrace r{.name = "r" + std::to_string(i), .goal = {0, 40}, .status = RobotStatus::Timeout};
+      for (int k = 0; k <= 2000; ++k) {
+        const Vec2 p{std::sin(0.01 * k) * 3.0 + 0.5 * static_cast<double>(i), -40.0 + 0.0225 * k};
+        r.samples.push_back({.t = 0.025 * k, .pose = {p, wrap_angle(0.01 * k * static_cast<double>(i % 7))}});
+      }
+      r.end_time = r.samples.back().t;
+      h.trace.robots.push_back(r);
+    }
+    return static_cast<double>(io::render_figure(f, ImageFormat::Svg, h.scenario, h.trace).size());
+  };
+  // 30 robots: more than the legend lists, as 300 are.
+  constexpr std::size_t kSwarm = 30;
+  static_assert(kSwarm > io::kSwarmPlotRobots);
+  for (Figure f : {Figure::Distance, Figure::Heading}) {
+    EXPECT_LT(svg_bytes(10 * kSwarm, f), 1.1 * svg_bytes(kSwarm, f)) << to_string(f);
+    EXPECT_GT(svg_bytes(io::kSwarmPlotRobots, f), 1.5 * svg_bytes(io::kSwarmPlotRobots / 2, f)) << to_string(f);
+  }
+}
+
+TEST(SwarmPercentiles, NearestRank) {
+  std::vector<double> v;
+  for (int k = 10; k >= 1; --k) v.push_back(k);
+  EXPECT_EQ(io::swarm_percentiles(v), (std::array<double, 5>{1, 3, 5, 8, 9}));
+  v.clear();
+  for (int k = 1; k <= 30; ++k) v.push_back(k);  // 0.1 x 30 is 3.0000000000000004: still the 3rd
+  EXPECT_EQ(io::swarm_percentiles(v), (std::array<double, 5>{3, 8, 15, 23, 27}));
+  v = {4.5};
+  EXPECT_EQ(io::swarm_percentiles(v), (std::array<double, 5>{4.5, 4.5, 4.5, 4.5, 4.5}));
+  v.clear();
+  for (double q : io::swarm_percentiles(v)) EXPECT_TRUE(std::isnan(q));
+}
+
 TEST(RobotColour, DistinctAndCycling) {
   for (std::size_t i = 0; i < 10; ++i) {
     for (std::size_t j = 0; j < i; ++j) EXPECT_NE(io::robot_colour(i), io::robot_colour(j));

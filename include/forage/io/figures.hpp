@@ -80,6 +80,16 @@ std::string_view robot_colour(std::size_t i);
 /// the one before it. The first is kept as given.
 std::vector<double> unwrap_angles(std::span<const double> angles);
 
+/// With more robots than this, the time plots show the swarm rather than each robot: the
+/// distance plot the spread of the robots' distances to their goals over time, the heading plot
+/// the robots its legend lists (the run's one-line summary counts statuses from the same size).
+inline constexpr std::size_t kSwarmPlotRobots = 20;
+
+/// The spread of a swarm at one time: the values at the 10th, 25th, 50th, 75th and 90th
+/// percentiles of values (nearest rank: the least value with at least that share of values at
+/// or below it). values is reordered; empty gives NaNs.
+std::array<double, 5> swarm_percentiles(std::vector<double>& values);
+
 /// Tick values at a round step (1, 2 or 5 x 10^k) covering [lo, hi], the step chosen so that
 /// there are at most about `target` of them. Returns {lo} when hi <= lo.
 std::vector<double> nice_ticks(double lo, double hi, int target);

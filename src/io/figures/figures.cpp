@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 #include <variant>
 
 #include "forage/error.hpp"
@@ -63,6 +64,22 @@ std::vector<double> unwrap_angles(std::span<const double> angles) {
   for (std::size_t i = 0; i < angles.size(); ++i) {
     if (i > 0) turns -= std::round((angles[i] - angles[i - 1]) / (2.0 * kPi));
     out.push_back(angles[i] + 2.0 * kPi * turns);
+  }
+  return out;
+}
+
+std::array<double, 5> swarm_percentiles(std::vector<double>& values) {
+  std::array<double, 5> out;
+  out.fill(std::numeric_limits<double>::quiet_NaN());
+  constexpr std::array<double, 5> kShares = {0.10, 0.25, 0.50, 0.75, 0.90};
+  const std::size_t n = values.size();
+  if (n == 0) return out;
+  for (std::size_t q = 0; q < kShares.size(); ++q) {
+    // The nearest rank, ceil(share * n), less a hair: 0.1 * 30 is 3.0000000000000004.
+    const auto rank = static_cast<std::size_t>(std::ceil(kShares[q] * static_cast<double>(n) - 1e-9));
+    const auto k = static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, n) - 1);
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    out[q] = values[static_cast<std::size_t>(k)];
   }
   return out;
 }
@@ -479,19 +496,27 @@ std::string fit_text(cairo_t* cr, const std::string& text, double size, bool bol
   return lo > 1 ? cut(lo) : chars.front() + "\u2026";
 }
 
+/// How many of robots the legend lists beside keys other rows: all that fit, at least one.
+std::size_t legend_robots(const Page& page, std::size_t robots, std::size_t keys) {
+  const double u = page.u;
+  const double row = 24.0 * u;
+  const double y = page.axes.top + 12.0 * u;
+  const double y_max = page.height - 12.0 * u;
+  const auto rows = static_cast<std::size_t>(std::max(0.0, std::floor((y_max - y) / row)));
+  if (robots + keys + 1 <= rows) return robots;
+  return std::min(robots, std::max<std::size_t>(1, rows > keys + 2 ? rows - keys - 2 : 1));
+}
+
 /// The robots (in their colours, with their outcome) then the other keys, in the right margin.
-/// Robots that do not fit are counted in a last line.
-void draw_legend(cairo_t* cr, const Page& page, const RunView& run, const std::vector<LegendRow>& keys) {
+/// Robots that do not fit are counted in a last line, "+ N <more>"; with list_robots false,
+/// none is listed.
+void draw_legend(cairo_t* cr, const Page& page, const RunView& run, const std::vector<LegendRow>& keys,
+                 bool list_robots = true, std::string_view more = "more robots") {
   const double u = page.u;
   const double row = 24.0 * u;
   const double x = page.axes.right() + 22.0 * u;
   double y = page.axes.top + 12.0 * u;
-  const double y_max = page.height - 12.0 * u;
-  const auto rows = static_cast<std::size_t>(std::max(0.0, std::floor((y_max - y) / row)));
-  std::size_t robots_shown = run.robots.size();
-  if (robots_shown + keys.size() + 1 > rows) {
-    robots_shown = std::min(robots_shown, std::max<std::size_t>(1, rows > keys.size() + 2 ? rows - keys.size() - 2 : 1));
-  }
+  const std::size_t robots_shown = list_robots ? legend_robots(page, run.robots.size(), keys.size()) : 0;
   for (std::size_t i = 0; i < robots_shown; ++i) {
     const RobotSeries& r = run.robots[i];
     const Rgb colour = rgb(robot_colour(r.index));
@@ -514,13 +539,13 @@ void draw_legend(cairo_t* cr, const Page& page, const RunView& run, const std::v
     draw_text(cr, x + 34.0 * u + name_w + 8.0 * u, y, outcome, 14.0 * u, Align::Start, Align::Middle);
     y += row;
   }
-  if (robots_shown < run.robots.size()) {
+  if (list_robots && robots_shown < run.robots.size()) {
     set_colour(cr, kInk);
-    draw_text(cr, x, y, fmt::format("+ {} more robots", run.robots.size() - robots_shown), 14.0 * u, Align::Start,
+    draw_text(cr, x, y, fmt::format("+ {} {}", run.robots.size() - robots_shown, more), 14.0 * u, Align::Start,
               Align::Middle);
     y += row;
   }
-  y += 0.5 * row;
+  if (list_robots) y += 0.5 * row;
   for (const LegendRow& k : keys) {
     k.symbol(cr, {x + 13.0 * u, y});
     set_colour(cr, kInk);
@@ -824,6 +849,24 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
   draw_legend(cr, page, run, keys);
 }
 
+/// The legend's keys of a heading plot: the failures among the robots, each status once.
+std::vector<RobotStatus> failures_present(const RunView& run) {
+  std::vector<RobotStatus> out;
+  for (RobotStatus st : {RobotStatus::Stuck, RobotStatus::Collided}) {
+    if (std::any_of(run.robots.begin(), run.robots.end(), [st](const RobotSeries& r) { return r.status == st; })) {
+      out.push_back(st);
+    }
+  }
+  return out;
+}
+
+/// The robots a heading plot draws one by one, the first of run.robots: all of them, or for a
+/// swarm those its legend lists beside its keys.
+std::size_t headings_drawn(const Page& page, const RunView& run) {
+  if (run.robots.size() <= kSwarmPlotRobots) return run.robots.size();
+  return legend_robots(page, run.robots.size(), failures_present(run).size());
+}
+
 Page series_page(Figure figure, const RunView& run, int width) {
   Page page{.width = width, .height = static_cast<int>(std::round(0.6 * width)), .u = width / 1200.0};
   const double u = page.u;
@@ -836,7 +879,10 @@ Page series_page(Figure figure, const RunView& run, int width) {
   a.x1 = run.t_end > 0.0 ? run.t_end : 1.0;
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  for (const RobotSeries& r : run.robots) {
+  // The range of what is drawn: a swarm's headings are those of the robots its legend lists.
+  const std::size_t robots = figure == Figure::Heading ? headings_drawn(page, run) : run.robots.size();
+  for (std::size_t i = 0; i < robots; ++i) {
+    const RobotSeries& r = run.robots[i];
     const auto& v = figure == Figure::Heading ? r.heading : r.distance;
     for (double x : v) {
       lo = std::min(lo, x);
@@ -868,10 +914,106 @@ double value_at(const RobotSeries& r, const std::vector<double>& v, double t) {
   return v[k];
 }
 
+/// The spread of the swarm's distances to their goals over the plot's width: at each of about
+/// two pixels' times, swarm_percentiles() of every robot's distance then (a robot whose run has
+/// ended keeps its last); empty without samples.
+std::vector<std::pair<double, std::array<double, 5>>> distance_spread(const RunView& run, const Axes& a) {
+  std::vector<std::pair<double, std::array<double, 5>>> out;
+  const auto steps = static_cast<std::size_t>(std::max(2.0, std::round(a.width / 2.0)));
+  std::vector<double> values;
+  for (std::size_t j = 0; j <= steps; ++j) {
+    const double t = a.x0 + (a.x1 - a.x0) * static_cast<double>(j) / static_cast<double>(steps);
+    values.clear();
+    for (const RobotSeries& r : run.robots) {
+      if (!r.t.empty()) values.push_back(value_at(r, r.distance, t));
+    }
+    if (values.empty()) return {};
+    out.emplace_back(t, swarm_percentiles(values));
+  }
+  return out;
+}
+
+constexpr Rgb kSpread = rgb("#7570b3");
+
+void series_line(cairo_t* cr, double width, Rgb colour, const std::function<void()>& path) {
+  set_colour(cr, colour);
+  cairo_set_line_width(cr, width);
+  path();
+  cairo_stroke(cr);
+}
+
 void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figure) {
   const Axes& a = page.axes;
   const double u = page.u;
   const bool heading = figure == Figure::Heading;
+  // A swarm's distances as their spread; its headings, those of the robots the legend lists.
+  const bool swarm = run.robots.size() > kSwarmPlotRobots;
+  const bool spread = swarm && !heading;
+
+  std::vector<LegendRow> keys;
+  if (spread) {
+    keys.push_back({"median robot", [u](cairo_t* c, Vec2 p) {
+                      series_line(c, 2.5 * u, kSpread, [&] {
+                        cairo_move_to(c, p.x - 13.0 * u, p.y);
+                        cairo_line_to(c, p.x + 13.0 * u, p.y);
+                      });
+                    }});
+    for (const auto& [text, alpha] : {std::pair{"middle half (25-75%)", 0.45}, std::pair{"10-90% of robots", 0.2}}) {
+      keys.push_back({text, [u, alpha](cairo_t* c, Vec2 p) {
+                        cairo_rectangle(c, p.x - 13.0 * u, p.y - 7.0 * u, 26.0 * u, 14.0 * u);
+                        set_colour(c, kSpread, alpha);
+                        cairo_fill(c);
+                      }});
+    }
+    // What the spread cannot show: how many ended how.
+    for (RobotStatus st : {RobotStatus::Collided, RobotStatus::Reached, RobotStatus::Stuck, RobotStatus::Timeout,
+                           RobotStatus::Unreachable, RobotStatus::Lost, RobotStatus::Running}) {
+      const auto n = std::count_if(run.robots.begin(), run.robots.end(), [st](const RobotSeries& r) { return r.status == st; });
+      if (n > 0) keys.push_back({fmt::format("{} {}", n, to_string(st)), [](cairo_t*, Vec2) {}});
+    }
+  }
+  if (!heading) {
+    keys.push_back({fmt::format("goal tolerance {:g} m", run.scenario.goal_tolerance()), [u](cairo_t* c, Vec2 p) {
+                      const std::array<double, 2> dash = {8.0 * u, 5.0 * u};
+                      cairo_set_dash(c, dash.data(), 2, 0.0);
+                      set_colour(c, kGoal);
+                      cairo_set_line_width(c, 1.5 * u);
+                      cairo_move_to(c, p.x - 13.0 * u, p.y);
+                      cairo_line_to(c, p.x + 13.0 * u, p.y);
+                      cairo_stroke(c);
+                      cairo_set_dash(c, nullptr, 0, 0.0);
+                    }});
+    if (!run.virtuals.empty() && spread) {
+      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
+                        set_colour(c, kVirtualEdge, 0.6);
+                        cairo_set_line_width(c, 1.2 * u);
+                        cairo_move_to(c, p.x, p.y - 7.0 * u);
+                        cairo_line_to(c, p.x, p.y + 7.0 * u);
+                        cairo_stroke(c);
+                      }});
+    } else if (!run.virtuals.empty()) {
+      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
+                        const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
+                        cairo_set_dash(c, dots.data(), 2, 0.0);
+                        set_colour(c, kVirtualEdge, 0.6);
+                        cairo_set_line_width(c, 1.2 * u);
+                        cairo_move_to(c, p.x, p.y - 10.0 * u);
+                        cairo_line_to(c, p.x, p.y + 10.0 * u);
+                        cairo_stroke(c);
+                        cairo_set_dash(c, nullptr, 0, 0.0);
+                        cairo_new_path(c);
+                        cairo_arc(c, p.x, p.y, 4.5 * u, 0.0, 2.0 * kPi);
+                        set_colour(c, kVirtualFill);
+                        cairo_fill(c);
+                      }});
+    }
+  }
+  for (RobotStatus st : failures_present(run)) {
+    keys.push_back({std::string(to_string(st)), [u, st](cairo_t* c, Vec2 p) { failure_marker(c, p, st, 0.8 * u); }});
+  }
+  // The robots drawn one by one: every one, or for a swarm's headings those the legend lists.
+  const std::size_t drawn = spread ? 0 : heading ? headings_drawn(page, run) : run.robots.size();
+
   page_background(cr);
   cairo_save(cr);
   clip_to_axes(cr, a);
@@ -886,14 +1028,15 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
     cairo_move_to(cr, a.left, a.py(run.scenario.goal_tolerance()));
     cairo_line_to(cr, a.right(), a.py(run.scenario.goal_tolerance()));
     cairo_stroke(cr);
-    // The moments a virtual obstacle was created.
+    // The moments a virtual obstacle was created: for a swarm's thousands, a short tick each
+    // along the top; otherwise a line across.
     const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
-    cairo_set_dash(cr, dots.data(), 2, 0.0);
+    if (!spread) cairo_set_dash(cr, dots.data(), 2, 0.0);
     set_colour(cr, kVirtualEdge, 0.6);
     cairo_set_line_width(cr, 1.2 * u);
     for (const VirtualObstacle& v : run.virtuals) {
       cairo_move_to(cr, a.px(v.t), a.top);
-      cairo_line_to(cr, a.px(v.t), a.bottom());
+      cairo_line_to(cr, a.px(v.t), spread ? a.top + 10.0 * u : a.bottom());
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
@@ -901,17 +1044,34 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const RobotSeries& r : run.robots) {
+  if (spread) {
+    const auto bands = distance_spread(run, a);
+    // The outer band (10-90%), the middle half over it, then the median.
+    for (const auto& [lo, hi, alpha] : {std::tuple{0, 4, 0.2}, std::tuple{1, 3, 0.45}}) {
+      if (bands.empty()) break;
+      cairo_new_path(cr);
+      for (const auto& [t, q] : bands) cairo_line_to(cr, a.px(t), a.py(q[static_cast<std::size_t>(hi)]));
+      for (auto it = bands.rbegin(); it != bands.rend(); ++it) {
+        cairo_line_to(cr, a.px(it->first), a.py(it->second[static_cast<std::size_t>(lo)]));
+      }
+      cairo_close_path(cr);
+      set_colour(cr, kSpread, alpha);
+      cairo_fill(cr);
+    }
+    series_line(cr, 2.5 * u, kSpread, [&] {
+      cairo_new_path(cr);
+      for (const auto& [t, q] : bands) cairo_line_to(cr, a.px(t), a.py(q[2]));
+    });
+  }
+  for (std::size_t i = 0; i < drawn; ++i) {
+    const RobotSeries& r = run.robots[i];
     const auto& v = heading ? r.heading : r.distance;
     std::vector<Vec2> pts;
     pts.reserve(v.size());
     for (std::size_t k = 0; k < v.size(); ++k) pts.push_back({a.px(r.t[k]), a.py(v[k])});
-    set_colour(cr, rgb(robot_colour(r.index)));
-    cairo_set_line_width(cr, 2.0 * u);
-    polyline_path(cr, pts);
-    cairo_stroke(cr);
+    series_line(cr, 2.0 * u, rgb(robot_colour(r.index)), [&] { polyline_path(cr, pts); });
   }
-  if (!heading) {
+  if (!heading && !spread) {
     double last_label = -1e300;
     for (std::size_t k = 0; k < run.virtuals.size(); ++k) {
       const VirtualObstacle& v = run.virtuals[k];
@@ -932,50 +1092,18 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
     }
   }
   cairo_restore(cr);
-  // Unclipped: a run that ended last ends on the right edge.
+  // Unclipped: a run that ended last ends on the right edge. On a swarm's spread every failure
+  // is marked; on its headings, those of the robots drawn.
   for (const RobotSeries& r : run.robots) {
     const auto& v = heading ? r.heading : r.distance;
-    if (r.failed() && !v.empty()) failure_marker(cr, {a.px(r.t.back()), a.py(v.back())}, r.status, 0.8 * u);
+    if (r.failed() && !v.empty() && (!heading || r.index < drawn)) {
+      failure_marker(cr, {a.px(r.t.back()), a.py(v.back())}, r.status, 0.8 * u);
+    }
   }
 
   draw_frame(cr, page, "t [s]", heading ? "heading, yaw unwrapped [rad]" : "distance to goal [m]",
              title_of(run.scenario));
-
-  std::vector<LegendRow> keys;
-  if (!heading) {
-    keys.push_back({fmt::format("goal tolerance {:g} m", run.scenario.goal_tolerance()), [u](cairo_t* c, Vec2 p) {
-                      const std::array<double, 2> dash = {8.0 * u, 5.0 * u};
-                      cairo_set_dash(c, dash.data(), 2, 0.0);
-                      set_colour(c, kGoal);
-                      cairo_set_line_width(c, 1.5 * u);
-                      cairo_move_to(c, p.x - 13.0 * u, p.y);
-                      cairo_line_to(c, p.x + 13.0 * u, p.y);
-                      cairo_stroke(c);
-                      cairo_set_dash(c, nullptr, 0, 0.0);
-                    }});
-    if (!run.virtuals.empty()) {
-      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
-                        const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
-                        cairo_set_dash(c, dots.data(), 2, 0.0);
-                        set_colour(c, kVirtualEdge, 0.6);
-                        cairo_set_line_width(c, 1.2 * u);
-                        cairo_move_to(c, p.x, p.y - 10.0 * u);
-                        cairo_line_to(c, p.x, p.y + 10.0 * u);
-                        cairo_stroke(c);
-                        cairo_set_dash(c, nullptr, 0, 0.0);
-                        cairo_new_path(c);
-                        cairo_arc(c, p.x, p.y, 4.5 * u, 0.0, 2.0 * kPi);
-                        set_colour(c, kVirtualFill);
-                        cairo_fill(c);
-                      }});
-    }
-  }
-  for (RobotStatus s : {RobotStatus::Stuck, RobotStatus::Collided}) {
-    if (std::any_of(run.robots.begin(), run.robots.end(), [s](const RobotSeries& r) { return r.status == s; })) {
-      keys.push_back({std::string(to_string(s)), [u, s](cairo_t* c, Vec2 p) { failure_marker(c, p, s, 0.8 * u); }});
-    }
-  }
-  draw_legend(cr, page, run, keys);
+  draw_legend(cr, page, run, keys, !spread, swarm ? "more robots, not drawn" : "more robots");
 }
 
 /// What a memory cell is to its robot, most telling first, with its colour and legend text.
