@@ -109,7 +109,7 @@ int run(const RunOptions& opt) {
 
 void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out) {
   std::string outcome;
-  if (summary.robots.size() <= kOutcomeRobots) {
+  if (summary.robots.size() <= kSwarmReportRobots) {
     for (const auto& r : summary.robots) {
       outcome += fmt::format("{}{} {} {:.1f}s", outcome.empty() ? "" : ", ", r.name, to_string(r.status), r.time);
     }
@@ -117,8 +117,7 @@ void print_outcome(const Scenario& scenario, const RunSummary& summary, const st
     // A swarm's line counts its robots by status, collisions first, not one entry a robot
     // (summary.json has those).
     outcome = fmt::format("{} robots", summary.robots.size());
-    for (const RobotStatus status : {RobotStatus::Collided, RobotStatus::Reached, RobotStatus::Unreachable,
-                                     RobotStatus::Stuck, RobotStatus::Timeout, RobotStatus::Lost, RobotStatus::Running}) {
+    for (const RobotStatus status : kStatusReportOrder) {
       std::size_t n = 0;
       double last = 0.0;
       for (const auto& r : summary.robots) {

@@ -78,10 +78,8 @@ void add_override_options(CLI::App* cmd, ScenarioOverrides& opt);
 /// Reads a scenario file into text, applies the overrides and validates it; bad input throws
 /// io::ScenarioError or UsageError.
 Scenario load_scenario(const std::string& path, const ScenarioOverrides& opt, std::string& text);
-/// The most robots whose outcomes the line of a finished run lists one by one.
-inline constexpr std::size_t kOutcomeRobots = 20;
-/// The line a finished run prints: every robot's outcome (beyond kOutcomeRobots, the count of
-/// each status) and where the run directory is.
+/// The line a finished run prints: every robot's outcome (beyond kSwarmReportRobots, the count
+/// of each status) and where the run directory is.
 void print_outcome(const Scenario& scenario, const RunSummary& summary, const std::string& out);
 
 Action add_run_command(CLI::App& app);

@@ -276,7 +276,7 @@ TEST(Figures, ManyRobotsAndLongNames) {
   }
 }
 
-// Past kSwarmPlotRobots robots the distance plot draws the spread of the robots' distances and
+// Past kSwarmReportRobots robots the distance plot draws the spread of the robots' distances and
 // the heading plot the robots its legend lists, so ten times the robots make about the same
 // file; up to it each robot is a line of its own, and the file grows with them.
 TEST(Figures, ASwarmsTimePlotsDrawItsSpreadNotEachRobot) {
@@ -297,10 +297,10 @@ TEST(Figures, ASwarmsTimePlotsDrawItsSpreadNotEachRobot) {
   };
   // 30 robots: more than the legend lists, as 300 are.
   constexpr std::size_t kSwarm = 30;
-  static_assert(kSwarm > io::kSwarmPlotRobots);
+  static_assert(kSwarm > kSwarmReportRobots);
   for (Figure f : {Figure::Distance, Figure::Heading}) {
     EXPECT_LT(svg_bytes(10 * kSwarm, f), 1.1 * svg_bytes(kSwarm, f)) << to_string(f);
-    EXPECT_GT(svg_bytes(io::kSwarmPlotRobots, f), 1.5 * svg_bytes(io::kSwarmPlotRobots / 2, f)) << to_string(f);
+    EXPECT_GT(svg_bytes(kSwarmReportRobots, f), 1.5 * svg_bytes(kSwarmReportRobots / 2, f)) << to_string(f);
   }
 }
 

@@ -286,7 +286,9 @@ TEST(Simulation, RobotsOfDifferentGoalsShareNoVirtualObstacle) {
     s.swarm.share = share;
     Simulation sim(s);
     const Trace& trace = sim.run();
-    if (share) EXPECT_GE(trace.virtual_obstacles.size(), 5u);
+    if (share) {
+      EXPECT_GE(trace.virtual_obstacles.size(), 5u);
+    }
     csv[share ? 0 : 1] = csv_of(trace);
   }
   EXPECT_TRUE(csv[0] == csv[1]);

@@ -80,11 +80,6 @@ std::string_view robot_colour(std::size_t i);
 /// the one before it. The first is kept as given.
 std::vector<double> unwrap_angles(std::span<const double> angles);
 
-/// With more robots than this, the time plots show the swarm rather than each robot: the
-/// distance plot the spread of the robots' distances to their goals over time, the heading plot
-/// the robots its legend lists (the run's one-line summary counts statuses from the same size).
-inline constexpr std::size_t kSwarmPlotRobots = 20;
-
 /// The spread of a swarm at one time: the values at the 10th, 25th, 50th, 75th and 90th
 /// percentiles of values (nearest rank: the least value with at least that share of values at
 /// or below it). values is reordered; empty gives NaNs.

@@ -2,6 +2,8 @@
 // What a run leaves behind: every robot's samples and outcome, and the virtual obstacles.
 // Writers (io/) and metrics (metrics/) read it; nothing in it refers back to the simulation.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -15,6 +17,14 @@ namespace forage {
 enum class RobotStatus : std::uint8_t { Running, Reached, Stuck, Collided, Timeout, Unreachable, Lost };
 
 std::string_view to_string(RobotStatus status);
+
+/// Every status, in the order a count of robots by status is reported: collisions first.
+inline constexpr std::array<RobotStatus, 7> kStatusReportOrder = {
+    RobotStatus::Collided, RobotStatus::Reached, RobotStatus::Unreachable, RobotStatus::Stuck,
+    RobotStatus::Timeout,  RobotStatus::Lost,    RobotStatus::Running};
+/// A run of more robots than this is reported as a swarm: the line a finished run prints counts
+/// them by status, and the time plots show their spread, not each robot.
+inline constexpr std::size_t kSwarmReportRobots = 20;
 
 struct Sample {
   double t = 0.0;           ///< [s]

@@ -496,7 +496,8 @@ std::string fit_text(cairo_t* cr, const std::string& text, double size, bool bol
   return lo > 1 ? cut(lo) : chars.front() + "\u2026";
 }
 
-/// How many of robots the legend lists beside keys other rows: all that fit, at least one.
+/// How many of `robots` robots the legend lists above `keys` other rows: all when every row fits,
+/// else as many as leave room for the keys and the line that counts the rest, at least one.
 std::size_t legend_robots(const Page& page, std::size_t robots, std::size_t keys) {
   const double u = page.u;
   const double row = 24.0 * u;
@@ -863,7 +864,7 @@ std::vector<RobotStatus> failures_present(const RunView& run) {
 /// The robots a heading plot draws one by one, the first of run.robots: all of them, or for a
 /// swarm those its legend lists beside its keys.
 std::size_t headings_drawn(const Page& page, const RunView& run) {
-  if (run.robots.size() <= kSwarmPlotRobots) return run.robots.size();
+  if (run.robots.size() <= kSwarmReportRobots) return run.robots.size();
   return legend_robots(page, run.robots.size(), failures_present(run).size());
 }
 
@@ -947,7 +948,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
   const double u = page.u;
   const bool heading = figure == Figure::Heading;
   // A swarm's distances as their spread; its headings, those of the robots the legend lists.
-  const bool swarm = run.robots.size() > kSwarmPlotRobots;
+  const bool swarm = run.robots.size() > kSwarmReportRobots;
   const bool spread = swarm && !heading;
 
   std::vector<LegendRow> keys;
@@ -966,8 +967,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                       }});
     }
     // What the spread cannot show: how many ended how.
-    for (RobotStatus st : {RobotStatus::Collided, RobotStatus::Reached, RobotStatus::Stuck, RobotStatus::Timeout,
-                           RobotStatus::Unreachable, RobotStatus::Lost, RobotStatus::Running}) {
+    for (RobotStatus st : kStatusReportOrder) {
       const auto n = std::count_if(run.robots.begin(), run.robots.end(), [st](const RobotSeries& r) { return r.status == st; });
       if (n > 0) keys.push_back({fmt::format("{} {}", n, to_string(st)), [](cairo_t*, Vec2) {}});
     }
