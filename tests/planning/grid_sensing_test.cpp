@@ -87,11 +87,14 @@ TEST(GridSensing, TangentBugRaysMeetTheCellsAsTheyMeetPolygons) {
 // Every planner on a real grid world: MovingAI's room map, rooms of 3 x 3 cells with doors, at
 // 1 m a cell, a robot of radius 0.25 m with a 8 m sensor (the bench's --scen robot). Whatever the
 // outcome with today's parameters, no planner drives into a cell and every trace is physically
-// valid.
+// valid. Every planner of the library: not those this test binary's other tests register for
+// themselves (named test-...), such as conformance_test's deliberately faulty one, which a run
+// of the whole binary (ctest runs each test alone) would otherwise meet here.
 TEST(GridSensing, EveryPlannerDrivesAGridWorldWithoutCollision) {
   const auto dir = test::temp_dir("grid-planners");
   const std::string map = (test::shared_data() / "movingai" / "room-32-32-4.map").string();
   for (const std::string_view planner : planner_names()) {
+    if (planner.starts_with("test-")) continue;
     const Scenario s = io::parse_scenario(
         "name: room\nobstacles:\n  - {type: grid, file: \"" + map + "\"}\n"
         "robot: {radius: 0.25, wheel_base: 0.5}\nsensor: {range: 8}\nsim: {max_time: 40, goal_tolerance: 0.5}\n"
