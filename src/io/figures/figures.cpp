@@ -496,6 +496,24 @@ std::string fit_text(cairo_t* cr, const std::string& text, double size, bool bol
   return lo > 1 ? cut(lo) : chars.front() + "\u2026";
 }
 
+/// The failures among the robots, each status once, in the order the legends key them.
+std::vector<RobotStatus> failures_present(const RunView& run) {
+  std::vector<RobotStatus> out;
+  for (RobotStatus st : {RobotStatus::Stuck, RobotStatus::Collided}) {
+    if (std::any_of(run.robots.begin(), run.robots.end(), [st](const RobotSeries& r) { return r.status == st; })) {
+      out.push_back(st);
+    }
+  }
+  return out;
+}
+
+/// A legend key for each failure among the robots: its marker and its status.
+void add_failure_keys(std::vector<LegendRow>& keys, const RunView& run, double u) {
+  for (RobotStatus st : failures_present(run)) {
+    keys.push_back({std::string(to_string(st)), [u, st](cairo_t* c, Vec2 p) { failure_marker(c, p, st, 0.8 * u); }});
+  }
+}
+
 /// How many of `robots` robots the legend lists above `keys` other rows: all when every row fits,
 /// else as many as leave room for the keys and the line that counts the rest, at least one.
 std::size_t legend_robots(const Page& page, std::size_t robots, std::size_t keys) {
@@ -842,23 +860,8 @@ void draw_map(cairo_t* cr, const Page& page, const RunView& run) {
                       draw_text(c, p.x, p.y, "1", 11.0 * u, Align::Middle, Align::Middle, true);
                     }});
   }
-  for (RobotStatus s : {RobotStatus::Stuck, RobotStatus::Collided}) {
-    if (std::any_of(run.robots.begin(), run.robots.end(), [s](const RobotSeries& r) { return r.status == s; })) {
-      keys.push_back({std::string(to_string(s)), [u, s](cairo_t* c, Vec2 p) { failure_marker(c, p, s, 0.8 * u); }});
-    }
-  }
+  add_failure_keys(keys, run, u);
   draw_legend(cr, page, run, keys);
-}
-
-/// The legend's keys of a heading plot: the failures among the robots, each status once.
-std::vector<RobotStatus> failures_present(const RunView& run) {
-  std::vector<RobotStatus> out;
-  for (RobotStatus st : {RobotStatus::Stuck, RobotStatus::Collided}) {
-    if (std::any_of(run.robots.begin(), run.robots.end(), [st](const RobotSeries& r) { return r.status == st; })) {
-      out.push_back(st);
-    }
-  }
-  return out;
 }
 
 /// The robots a heading plot draws one by one, the first of run.robots: all of them, or for a
@@ -983,24 +986,19 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                       cairo_stroke(c);
                       cairo_set_dash(c, nullptr, 0, 0.0);
                     }});
-    if (!run.virtuals.empty() && spread) {
-      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
-                        set_colour(c, kVirtualEdge, 0.6);
-                        cairo_set_line_width(c, 1.2 * u);
-                        cairo_move_to(c, p.x, p.y - 7.0 * u);
-                        cairo_line_to(c, p.x, p.y + 7.0 * u);
-                        cairo_stroke(c);
-                      }});
-    } else if (!run.virtuals.empty()) {
-      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
+    if (!run.virtuals.empty()) {
+      // As the plot draws them: a swarm's as a short tick; otherwise a dotted line with a dot.
+      keys.push_back({"virtual obstacle created", [u, spread](cairo_t* c, Vec2 p) {
                         const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
-                        cairo_set_dash(c, dots.data(), 2, 0.0);
+                        if (!spread) cairo_set_dash(c, dots.data(), 2, 0.0);
                         set_colour(c, kVirtualEdge, 0.6);
                         cairo_set_line_width(c, 1.2 * u);
-                        cairo_move_to(c, p.x, p.y - 10.0 * u);
-                        cairo_line_to(c, p.x, p.y + 10.0 * u);
+                        const double half = (spread ? 7.0 : 10.0) * u;
+                        cairo_move_to(c, p.x, p.y - half);
+                        cairo_line_to(c, p.x, p.y + half);
                         cairo_stroke(c);
                         cairo_set_dash(c, nullptr, 0, 0.0);
+                        if (spread) return;
                         cairo_new_path(c);
                         cairo_arc(c, p.x, p.y, 4.5 * u, 0.0, 2.0 * kPi);
                         set_colour(c, kVirtualFill);
@@ -1008,9 +1006,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                       }});
     }
   }
-  for (RobotStatus st : failures_present(run)) {
-    keys.push_back({std::string(to_string(st)), [u, st](cairo_t* c, Vec2 p) { failure_marker(c, p, st, 0.8 * u); }});
-  }
+  add_failure_keys(keys, run, u);
   // The robots drawn one by one: every one, or for a swarm's headings those the legend lists.
   const std::size_t drawn = spread ? 0 : heading ? headings_drawn(page, run) : run.robots.size();
 
