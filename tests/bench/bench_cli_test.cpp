@@ -51,22 +51,19 @@ std::string report_body(const std::filesystem::path& md) {
 class BenchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(test::temp_dir("bench-cli"));
+    dir_ = new test::TempDir("bench-cli");
     const auto r = bench(*dir_ / "full", "--quiet");
     ASSERT_EQ(r.status, 0) << r.out;
   }
-  static void TearDownTestSuite() {
-    std::filesystem::remove_all(*dir_);
-    delete dir_;
-  }
+  static void TearDownTestSuite() { delete dir_; }
   static std::filesystem::path full() { return *dir_ / "full"; }
   static std::filesystem::path dir() { return *dir_; }
 
  private:
-  static std::filesystem::path* dir_;
+  static test::TempDir* dir_;
 };
 
-std::filesystem::path* BenchCli::dir_ = nullptr;
+test::TempDir* BenchCli::dir_ = nullptr;
 
 TEST_F(BenchCli, WritesEveryRowAndFile) {
   const auto rows = io::read_runs_csv(full() / "runs.csv").rows;
@@ -209,7 +206,8 @@ TEST_F(BenchCli, MergeRejectsConflictingResults) {
 }
 
 TEST(BenchCliErrors, BadFlagsAreOneLineUsageErrors) {
-  const auto out = test::temp_dir("bench-bad") / "o";
+  const auto root = test::temp_dir("bench-bad");
+  const auto out = root / "o";
   const std::string s = " --scenarios " + thesis_file("s1-one-static") + " --out " + out.string();
   for (const std::string& flags : {std::string(" --seeds 5-1"), std::string(" --shard 3/2"),
                                    std::string(" --planners apf,nope"), std::string(" --planners apf,apf"),

@@ -93,7 +93,8 @@ TEST(Cli, RunRecordsWhatRanAndWhereItCameFrom) {
 }
 
 TEST(Cli, SummaryAgreesWithTheTrajectory) {
-  const auto out = test::temp_dir("agree") / "r";
+  const auto root = test::temp_dir("agree");
+  const auto out = root / "r";
   ASSERT_EQ(test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --out " + out.string()).status, 0);
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["scenario"], "s1-one-static");
@@ -160,7 +161,6 @@ TEST(Cli, GenerateSwarmWritesTheBenchmarksWorld) {
     EXPECT_EQ(count_lines(b.out), 1) << bad << ": " << b.out;
     EXPECT_FALSE(std::filesystem::exists(dir / "b.yaml")) << bad;
   }
-  std::filesystem::remove_all(dir);
 }
 
 // --record-every thins trajectory.csv and nothing else: the summary counts every tick.
@@ -182,7 +182,6 @@ TEST(Cli, RecordEveryThinsTheTrajectoryOnly) {
     EXPECT_EQ(count_lines(r.out), 1) << bad << ": " << r.out;
     EXPECT_NE(r.out.find("--record-every: must be a decimal integer from 0 to 1000000000"), std::string::npos) << r.out;
   }
-  std::filesystem::remove_all(dir);
 }
 
 // A swarm's outcome line counts its robots by status; up to 20 robots it lists each.
@@ -212,7 +211,6 @@ TEST(Cli, ASwarmsOutcomeLineCountsItsRobots) {
                                    (dir / "out").string()));
     }
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, HelpExitsZero) {
@@ -222,7 +220,8 @@ TEST(Cli, HelpExitsZero) {
 }
 
 TEST(Cli, UnknownPlannerOnTheCommandLineIsBadInput) {
-  const auto out = test::temp_dir("planner") / "r";
+  const auto root = test::temp_dir("planner");
+  const auto out = root / "r";
   const auto r = test::run_command(kForage + " run " + thesis_file("s1-one-static") + " --planner astar --out " +
                                    out.string());
   EXPECT_EQ(r.status, 2) << r.out;

@@ -21,7 +21,6 @@ TEST(Flags, SeedIsADecimalUint64) {
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("seed 18446744073709551615"), std::string::npos) << r.out;
   EXPECT_EQ(test::run_command(kForage + " generate forest --seed 0x1 --out " + (dir / "g.yaml").string()).status, 2);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Flags, ASensorOverrideIsRunAndRecorded) {
@@ -56,7 +55,6 @@ TEST(Flags, ASensorOverrideIsRunAndRecorded) {
   ASSERT_EQ(omni.status, 0) << omni.out;
   EXPECT_NE(test::slurp(dir / "omni" / "summary.json").find("\"spec\": \"omni\""), std::string::npos);
   EXPECT_NE(test::slurp(dir / "omni" / "trajectory.csv"), test::slurp(dir / "r" / "trajectory.csv"));
-  std::filesystem::remove_all(dir);
 }
 
 // forage run --threads N: the robots' steps on N workers, the same bytes for any N.
@@ -78,7 +76,6 @@ TEST(Flags, ThreadsChangeNoByteOfARun) {
     EXPECT_NE(r.out.find("--threads"), std::string::npos) << r.out;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

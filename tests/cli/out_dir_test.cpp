@@ -46,7 +46,6 @@ TEST(OutDir, ARerunReplacesTheEarlierRunWhole) {
   std::ofstream(out / "map.svg.tmp.999999999") << "<svg";
   ASSERT_EQ(test::run_command(kForage + " plot " + out.string() + " --only map").status, 0);
   expect_no_temporaries(dir);
-  fs::remove_all(dir);
 }
 
 TEST(OutDir, AnUncommittedRunLeavesNothing) {
@@ -62,7 +61,6 @@ TEST(OutDir, AnUncommittedRunLeavesNothing) {
   std::ofstream(dir / "r" / "summary.json") << "{}";
   { io::RunDirectory run(dir / "r"); }
   EXPECT_EQ(test::slurp(dir / "r" / "summary.json"), "{}");
-  fs::remove_all(dir);
 }
 
 TEST(OutDir, ADirectoryWithOtherFilesIsNeverReplaced) {
@@ -73,7 +71,6 @@ TEST(OutDir, ADirectoryWithOtherFilesIsNeverReplaced) {
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("holds 'notes.txt', which no run writes"), std::string::npos) << r.out;
   EXPECT_EQ(test::slurp(dir / "notes.txt"), "mine");
-  fs::remove_all(dir);
 }
 
 TEST(OutDir, AnUnwritableOutIsAnErrorBeforeTheRun) {
@@ -94,7 +91,6 @@ TEST(OutDir, AnUnwritableOutIsAnErrorBeforeTheRun) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find(": cannot be replaced: Permission denied"), std::string::npos) << r.out;
-  fs::remove_all(dir);
 }
 
 TEST(OutDir, TheNameChoosesOnlyADirectoryUnderOut) {
@@ -110,13 +106,12 @@ TEST(OutDir, TheNameChoosesOnlyADirectoryUnderOut) {
   const std::string text = test::slurp(thesis_file("s1-one-static"));
   const auto at = text.find("name:");
   ASSERT_NE(at, std::string::npos);
-  std::ofstream(dir / "s.yaml") << text.substr(0, at) << "name: ../" << dir.filename().string() << "-up\n"
+  std::ofstream(dir / "s.yaml") << text.substr(0, at) << "name: ../" << dir.path().filename().string() << "-up\n"
                                 << text.substr(text.find('\n', at) + 1);
   const auto r = test::run_command("cd " + dir.string() + " && " + kForage + " run s.yaml --planner apf");
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(fs::exists(dir / "out" / ("_._" + dir.filename().string() + "-up") / "summary.json")) << r.out;
-  EXPECT_FALSE(fs::exists(dir.parent_path() / (dir.filename().string() + "-up")));
-  fs::remove_all(dir);
+  EXPECT_TRUE(fs::exists(dir / "out" / ("_._" + dir.path().filename().string() + "-up") / "summary.json")) << r.out;
+  EXPECT_FALSE(fs::exists(dir.path().parent_path() / (dir.path().filename().string() + "-up")));
 }
 
 TEST(OutDir, BadOutOfEveryCommandIsExitTwo) {
@@ -140,7 +135,6 @@ TEST(OutDir, BadOutOfEveryCommandIsExitTwo) {
     EXPECT_EQ(lines(r.out), 1) << c << "\n" << r.out;
   }
   EXPECT_FALSE(fs::exists(dir / "missing"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

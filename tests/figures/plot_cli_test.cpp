@@ -22,7 +22,8 @@ using test::thesis_file;
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(PlotCli, RedrawsTheSameFiguresFromTheRunDirectory) {
-  const auto out = test::temp_dir("plot-same") / "r";
+  const auto root = test::temp_dir("plot-same");
+  const auto out = root / "r";
   // --planner and --seed differ from the file's: the title must come from summary.json.
   const auto r = test::run_command(kForage + " run " + thesis_file("s2-l-shape") + " --planner swbfo --seed 5 --out " +
                                    out.string());
@@ -43,7 +44,8 @@ TEST(PlotCli, RedrawsTheSameFiguresFromTheRunDirectory) {
 }
 
 TEST(PlotCli, OnlyOneFigureAtAnotherWidth) {
-  const auto out = test::temp_dir("plot-only") / "r";
+  const auto root = test::temp_dir("plot-only");
+  const auto out = root / "r";
   ASSERT_EQ(test::run_command(kForage + " run " + thesis_file("s1-three") + " --out " + out.string()).status, 0);
   const std::string heading = test::slurp(out / "heading.png");
   const auto p = test::run_command(kForage + " plot " + out.string() + " --only map --width 900");

@@ -17,6 +17,7 @@ namespace forage {
 namespace {
 
 struct WrittenRun {
+  test::TempDir root;
   std::filesystem::path dir;
   Scenario scenario;
   Trace trace;
@@ -25,12 +26,12 @@ struct WrittenRun {
 /// Runs a thesis scenario (with another planner and seed than its file's, as forage run
 /// --planner --seed would) and writes its directory.
 WrittenRun write_run(const std::string& name, const std::string& planner, std::uint64_t seed) {
-  WrittenRun w;
+  WrittenRun w{.root = test::temp_dir("reader-" + name)};
   const auto file = test::source_dir() / "scenarios" / "thesis" / (name + ".yaml");
   w.scenario = test::with_planner(io::load_scenario(file), planner, seed);
   Simulation sim(w.scenario);
   w.trace = sim.run();
-  w.dir = test::temp_dir("reader-" + name) / "run";
+  w.dir = w.root / "run";
   io::write_run_directory(w.dir, test::slurp(file), w.scenario, w.trace, summarize(w.scenario, w.trace, 0.0));
   return w;
 }
@@ -94,8 +95,6 @@ TEST(RunReader, FiguresFromTheFilesAreTheFiguresFromMemory) {
 
 class RunReaderErrors : public ::testing::Test {
  protected:
-  void SetUp() override { run_ = write_run("s1-one-static", "apf", 1); }
-
   /// Replaces a file of the run, reads the directory, and returns the error's text.
   std::string error_after(const std::string& file, const std::string& content) {
     std::ofstream(run_.dir / file, std::ios::binary | std::ios::trunc) << content;
@@ -112,7 +111,7 @@ class RunReaderErrors : public ::testing::Test {
   std::string csv() const { return test::slurp(run_.dir / "trajectory.csv"); }
   std::string summary() const { return test::slurp(run_.dir / "summary.json"); }
 
-  WrittenRun run_;
+  WrittenRun run_ = write_run("s1-one-static", "apf", 1);
 };
 
 TEST_F(RunReaderErrors, MissingFilesAreNamed) {

@@ -125,7 +125,7 @@ TEST(GridReader, MovingAiMapRowsFromTheTop) {
 
 class BadGrid : public ::testing::Test {
  protected:
-  std::filesystem::path dir = test::temp_dir("grid-reader");
+  test::TempDir dir{"grid-reader"};
   std::filesystem::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir / name, std::ios::binary) << text;
     return dir / name;

@@ -51,7 +51,6 @@ TEST(InputLimits, FileLargerThanTheLimitIsRefusedUnread) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), file.string() + ": too large: more than 999 bytes");
   }
-  std::filesystem::remove_all(dir);
 }
 
 // A device that never ends: read up to the limit, then refused.

@@ -7,11 +7,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "forage/io/scenario_loader.hpp"
 #include "forage/sim/simulation.hpp"
@@ -72,12 +76,51 @@ inline CommandResult run_command(const std::string& command) {
   return r;
 }
 
-/// A fresh, empty temporary directory for one test.
-inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("forage-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty temporary directory for one test, removed with everything in it when the
+/// object goes, so that test runs do not fill the machine's temporary directory. It is kept (and
+/// its path printed) when the test has failed, or when FORAGE_KEEP_TEST_DIRS is set, to look at.
+/// Use it as a named object: a path taken from a temporary one would name a removed directory,
+/// so the conversions and / are for lvalues only.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / ("forage-test-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  TempDir(TempDir&& other) noexcept : path_(std::exchange(other.path_, {})) {}
+  TempDir& operator=(TempDir&& other) noexcept {
+    if (this != &other) {
+      remove();
+      path_ = std::exchange(other.path_, {});
+    }
+    return *this;
+  }
+  ~TempDir() { remove(); }
+
+  const std::filesystem::path& path() const& { return path_; }
+  operator const std::filesystem::path&() const& { return path_; }
+  operator const std::filesystem::path&() const&& = delete;
+  std::filesystem::path operator/(const std::filesystem::path& p) const& { return path_ / p; }
+  std::filesystem::path operator/(const std::filesystem::path& p) const&& = delete;
+  std::string string() const { return path_.string(); }
+
+ private:
+  void remove() {
+    if (path_.empty()) return;  // moved from
+    if (::testing::Test::HasFailure() || std::getenv("FORAGE_KEEP_TEST_DIRS") != nullptr) {
+      std::fprintf(stderr, "kept the test's files in %s\n", path_.c_str());
+      return;
+    }
+    std::error_code ec;  // a file the test left read-only is no reason to fail
+    std::filesystem::remove_all(path_, ec);
+  }
+
+  std::filesystem::path path_;
+};
+
+inline TempDir temp_dir(const std::string& name) { return TempDir(name); }
 
 }  // namespace forage::test
