@@ -304,6 +304,62 @@ TEST(Figures, ASwarmsTimePlotsDrawItsSpreadNotEachRobot) {
   }
 }
 
+TEST(Figures, ASwarmsDistancePlotCountsItsVirtualObstaclesPerBinOfTime) {
+  // 30 robots (a swarm) and n virtual obstacles created at the times `at` gives.
+  auto swarm_run = [](int n, auto at) {
+    HandRun h = hand_run(false);
+    for (std::size_t i = 2; i < 30; ++i) {
+      RobotTrace r = h.trace.robots[i % 2];
+      r.name = "r" + std::to_string(i);
+      h.trace.robots.push_back(r);
+    }
+    for (int k = 0; k < n; ++k) {
+      h.trace.virtual_obstacles.push_back({.center = {0, 0}, .radius = 1, .robot = static_cast<std::size_t>(k % 30), .t = at(k)});
+    }
+    return h;
+  };
+  auto render = [](const HandRun& h, ImageFormat f) { return io::render_figure(Figure::Distance, f, h.scenario, h.trace); };
+  auto spread_over_run = [](int n) { return [n](int k) { return 50.0 * (k + 0.5) / n; }; };
+  // Bars, one per bin of time: ten times the virtual obstacles draw no more (a mark each would add
+  // tens of bytes apiece: 1,800 of them, far more than 5% of the file).
+  const double some = static_cast<double>(render(swarm_run(200, spread_over_run(200)), ImageFormat::Svg).size());
+  const double many = static_cast<double>(render(swarm_run(2000, spread_over_run(2000)), ImageFormat::Svg).size());
+  EXPECT_LT(many, 1.05 * some);
+  // Heights by count, the tallest bin full: one burst draws one full bar, as many created one by
+  // one across the run draw them all full, and none draw none.
+  auto blue = [&](int n, auto at) { return test::inspect_png(render(swarm_run(n, at), ImageFormat::Png), bluish).matching; };
+  const std::size_t none = blue(0, spread_over_run(1));
+  const std::size_t burst = blue(100, [](int) { return 20.0; });
+  const std::size_t spread = blue(100, spread_over_run(100));
+  EXPECT_EQ(none, 0u);
+  EXPECT_GT(burst, 100u);
+  EXPECT_GT(spread, 20 * burst);
+}
+
+TEST(TimeHistogram, RoundBinsFromAMultiple) {
+  const std::vector<double> t = {0.0, 0.4, 1.0, 1.99, 2.0, 9.5, 10.0, -1.0, 10.5, std::nan("")};
+  const io::TimeHistogram h = io::time_histogram(t, 0.0, 10.0, 5);
+  EXPECT_EQ(h.start, 0.0);
+  EXPECT_EQ(h.width, 2.0);
+  EXPECT_EQ(h.counts, (std::vector<std::size_t>{4, 1, 0, 0, 2}));  // 10.0 in the last; -1, 10.5, NaN out
+  // Over [3.3, 17.1] at most about 6 bins: 5 s wide, from 0 to 20.
+  const io::TimeHistogram g = io::time_histogram(std::vector<double>{3.3, 5.0, 17.1}, 3.3, 17.1, 6);
+  EXPECT_EQ(g.start, 0.0);
+  EXPECT_EQ(g.width, 5.0);
+  EXPECT_EQ(g.counts, (std::vector<std::size_t>{1, 1, 0, 1}));
+  // A time on a bound counts in the bin the bound begins, though 0.3 / 0.1 and 0.7 / 0.1 round
+  // below 3 and 7; over [0.3, 0.7] the bins are from 0.3 to 0.7.
+  const io::TimeHistogram f = io::time_histogram(std::vector<double>{0.3, 0.7}, 0.0, 1.0, 10);
+  EXPECT_EQ(f.width, 0.1);
+  EXPECT_EQ(f.counts, (std::vector<std::size_t>{0, 0, 0, 1, 0, 0, 0, 1, 0, 0}));
+  const io::TimeHistogram b = io::time_histogram(std::vector<double>{0.3, 0.7}, 0.3, 0.7, 4);
+  EXPECT_EQ(b.start, 0.3);
+  EXPECT_EQ(b.counts, (std::vector<std::size_t>{1, 0, 0, 1}));
+  // An empty span of time: one bin.
+  const io::TimeHistogram e = io::time_histogram(std::vector<double>{4.0, 4.0, 5.0}, 4.0, 4.0, 10);
+  EXPECT_EQ(e.counts, (std::vector<std::size_t>{2}));
+}
+
 TEST(SwarmPercentiles, NearestRank) {
   std::vector<double> v;
   for (int k = 10; k >= 1; --k) v.push_back(k);

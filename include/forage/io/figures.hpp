@@ -89,4 +89,16 @@ std::array<double, 5> swarm_percentiles(std::vector<double>& values);
 /// there are at most about `target` of them. Returns {lo} when hi <= lo.
 std::vector<double> nice_ticks(double lo, double hi, int target);
 
+/// How many times fall in each bin of a round width over [lo, hi]: the width of nice_ticks()'s
+/// step for at most about `target` bins, the bins from a whole multiple of it at or below lo to
+/// one at or above hi. Bin k is [start + k width, start + (k + 1) width); a time at the last
+/// bin's end (hi on a multiple) counts in the last bin. Times outside [lo, hi], and NaNs, are not
+/// counted. hi <= lo gives one bin of width 1 from lo, holding the times equal to lo.
+struct TimeHistogram {
+  double start = 0.0;
+  double width = 1.0;
+  std::vector<std::size_t> counts;
+};
+TimeHistogram time_histogram(std::span<const double> times, double lo, double hi, int target);
+
 }  // namespace forage::io

@@ -84,8 +84,21 @@ std::array<double, 5> swarm_percentiles(std::vector<double>& values) {
   return out;
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  if (!(hi > lo)) return {lo};
+namespace {
+
+/// The round step (m x 10^e, m 1, 2 or 5) of at most about target steps over [lo, hi], hi > lo.
+struct NiceStep {
+  double step;
+  long long m;
+  int e;
+  /// k steps, as one rounding (0.6, not 3 * 0.2), so that no error accumulates and 0 is 0.
+  double times(long long k) const {
+    const auto units = static_cast<double>(k * m);
+    return e >= 0 ? units * std::pow(10.0, e) : units / std::pow(10.0, -e);
+  }
+};
+
+NiceStep nice_step(double lo, double hi, int target) {
   const double raw = (hi - lo) / std::max(target, 1);
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   double step = 10.0 * magnitude;
@@ -95,18 +108,52 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
       break;
     }
   }
-  // Whole multiples of the step, k * m * 10^e computed as one rounding (0.6, not 3 * 0.2), so that
-  // no error accumulates and 0 is exactly 0.
-  const int e = static_cast<int>(std::lround(std::log10(magnitude)));
-  const auto m = std::lround(step / magnitude);
-  const auto first = static_cast<long long>(std::ceil(lo / step - 1e-9));
-  const auto last = static_cast<long long>(std::floor(hi / step + 1e-9));
+  return {step, std::lround(step / magnitude), static_cast<int>(std::lround(std::log10(magnitude)))};
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  if (!(hi > lo)) return {lo};
+  const NiceStep s = nice_step(lo, hi, target);
+  const auto first = static_cast<long long>(std::ceil(lo / s.step - 1e-9));
+  const auto last = static_cast<long long>(std::floor(hi / s.step + 1e-9));
   std::vector<double> ticks;
-  for (long long k = first; k <= last; ++k) {
-    const auto units = static_cast<double>(k * m);
-    ticks.push_back(e >= 0 ? units * std::pow(10.0, e) : units / std::pow(10.0, -e));
-  }
+  for (long long k = first; k <= last; ++k) ticks.push_back(s.times(k));
   return ticks;
+}
+
+TimeHistogram time_histogram(std::span<const double> times, double lo, double hi, int target) {
+  TimeHistogram h;
+  if (!(hi > lo)) {
+    h.start = lo;
+    h.counts.assign(1, static_cast<std::size_t>(std::count(times.begin(), times.end(), lo)));
+    return h;
+  }
+  const NiceStep s = nice_step(lo, hi, target);
+  // The multiples at or below lo and at or above hi, as times() gives them: the quotient's
+  // guesses, then a step where rounding put them across.
+  auto first = static_cast<long long>(std::floor(lo / s.step));
+  if (s.times(first + 1) <= lo) ++first;
+  if (s.times(first) > lo) --first;
+  auto last = static_cast<long long>(std::ceil(hi / s.step));
+  if (last - 1 > first && s.times(last - 1) >= hi) --last;
+  if (s.times(last) < hi) ++last;
+  last = std::max(last, first + 1);
+  h.start = s.times(first);
+  h.width = s.step;
+  h.counts.assign(static_cast<std::size_t>(last - first), 0);
+  for (const double t : times) {
+    if (!(t >= lo && t <= hi)) continue;
+    // The bin whose bounds, as times() gives them, hold t: the quotient's guess, then a step
+    // either way where rounding put it across a bound.
+    auto k = static_cast<long long>(std::floor(t / s.step)) - first;
+    k = std::clamp<long long>(k, 0, last - first - 1);
+    if (k > 0 && t < s.times(first + k)) --k;
+    if (k + 1 < last - first && t >= s.times(first + k + 1)) ++k;
+    ++h.counts[static_cast<std::size_t>(k)];
+  }
+  return h;
 }
 
 namespace {
@@ -953,6 +1000,15 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
   // A swarm's distances as their spread; its headings, those of the robots the legend lists.
   const bool swarm = run.robots.size() > kSwarmReportRobots;
   const bool spread = swarm && !heading;
+  // A swarm may create thousands of virtual obstacles: its distance plot draws how many in each
+  // bin of about 8 px of time.
+  std::optional<TimeHistogram> rate;
+  if (spread && !run.virtuals.empty()) {
+    std::vector<double> times;
+    times.reserve(run.virtuals.size());
+    for (const VirtualObstacle& v : run.virtuals) times.push_back(v.t);
+    rate = time_histogram(times, a.x0, a.x1, std::max(1, static_cast<int>(std::lround(a.width / (8.0 * u)))));
+  }
 
   std::vector<LegendRow> keys;
   if (spread) {
@@ -986,19 +1042,29 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                       cairo_stroke(c);
                       cairo_set_dash(c, nullptr, 0, 0.0);
                     }});
-    if (!run.virtuals.empty()) {
-      // As the plot draws them: a swarm's as a short tick; otherwise a dotted line with a dot.
-      keys.push_back({"virtual obstacle created", [u, spread](cairo_t* c, Vec2 p) {
+    if (rate) {
+      // A swarm's as bars hanging from the top, how many were created in each bin of time.
+      const auto most = *std::max_element(rate->counts.begin(), rate->counts.end());
+      keys.push_back({"virtual obstacles created", [u](cairo_t* c, Vec2 p) {
+                        for (const auto& [dx, h] : {std::pair{-9.0, 12.0}, std::pair{-3.0, 6.0}, std::pair{3.0, 14.0}}) {
+                          cairo_rectangle(c, p.x + dx * u, p.y - 7.0 * u, 6.0 * u, h * u);
+                        }
+                        set_colour(c, kVirtualFill, 0.55);
+                        cairo_fill(c);
+                      }});
+      keys.push_back({fmt::format("per {} s, at most {}", tick_label(rate->width, rate->width), most),
+                      [](cairo_t*, Vec2) {}});
+    } else if (!run.virtuals.empty()) {
+      // As the plot draws them: a dotted line with a dot.
+      keys.push_back({"virtual obstacle created", [u](cairo_t* c, Vec2 p) {
                         const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
-                        if (!spread) cairo_set_dash(c, dots.data(), 2, 0.0);
+                        cairo_set_dash(c, dots.data(), 2, 0.0);
                         set_colour(c, kVirtualEdge, 0.6);
                         cairo_set_line_width(c, 1.2 * u);
-                        const double half = (spread ? 7.0 : 10.0) * u;
-                        cairo_move_to(c, p.x, p.y - half);
-                        cairo_line_to(c, p.x, p.y + half);
+                        cairo_move_to(c, p.x, p.y - 10.0 * u);
+                        cairo_line_to(c, p.x, p.y + 10.0 * u);
                         cairo_stroke(c);
                         cairo_set_dash(c, nullptr, 0, 0.0);
-                        if (spread) return;
                         cairo_new_path(c);
                         cairo_arc(c, p.x, p.y, 4.5 * u, 0.0, 2.0 * kPi);
                         set_colour(c, kVirtualFill);
@@ -1024,18 +1090,31 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
     cairo_move_to(cr, a.left, a.py(run.scenario.goal_tolerance()));
     cairo_line_to(cr, a.right(), a.py(run.scenario.goal_tolerance()));
     cairo_stroke(cr);
-    // The moments a virtual obstacle was created: for a swarm's thousands, a short tick each
-    // along the top; otherwise a line across.
-    const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
-    if (!spread) cairo_set_dash(cr, dots.data(), 2, 0.0);
-    set_colour(cr, kVirtualEdge, 0.6);
-    cairo_set_line_width(cr, 1.2 * u);
-    for (const VirtualObstacle& v : run.virtuals) {
-      cairo_move_to(cr, a.px(v.t), a.top);
-      cairo_line_to(cr, a.px(v.t), spread ? a.top + 10.0 * u : a.bottom());
-    }
-    cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
+    if (rate) {
+      // For a swarm, how many were created in each bin: bars from the top, the tallest 36 u.
+      const double most = static_cast<double>(*std::max_element(rate->counts.begin(), rate->counts.end()));
+      for (std::size_t k = 0; k < rate->counts.size(); ++k) {
+        if (rate->counts[k] == 0) continue;
+        const double x0 = a.px(rate->start + static_cast<double>(k) * rate->width);
+        const double x1 = a.px(rate->start + static_cast<double>(k + 1) * rate->width);
+        cairo_rectangle(cr, x0, a.top, x1 - x0, 36.0 * u * static_cast<double>(rate->counts[k]) / most);
+      }
+      set_colour(cr, kVirtualFill, 0.55);
+      cairo_fill(cr);
+    } else {
+      // Otherwise, the moment each was created: a dotted line across.
+      const std::array<double, 2> dots = {3.0 * u, 3.0 * u};
+      cairo_set_dash(cr, dots.data(), 2, 0.0);
+      set_colour(cr, kVirtualEdge, 0.6);
+      cairo_set_line_width(cr, 1.2 * u);
+      for (const VirtualObstacle& v : run.virtuals) {
+        cairo_move_to(cr, a.px(v.t), a.top);
+        cairo_line_to(cr, a.px(v.t), a.bottom());
+      }
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    }
   }
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
