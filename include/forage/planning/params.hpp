@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "forage/error.hpp"
@@ -89,8 +90,12 @@ inline std::string param_number(double v) {
 template <class P>
 P default_params(std::span<const ParamSpec<P>> table, const Scale& scale) {
   P params{};
-  for (const auto& s : table) {
-    if (s.derive != nullptr) params.*(s.member) = s.derive(scale);
+  // A planner without parameters (an empty struct) has no member to set, and its table is empty:
+  // skipping the loop outright also spares g++'s -Warray-bounds, which cannot see that.
+  if constexpr (!std::is_empty_v<P>) {
+    for (const auto& s : table) {
+      if (s.derive != nullptr) params.*(s.member) = s.derive(scale);
+    }
   }
   return params;
 }
@@ -129,7 +134,7 @@ P read_params(const PlannerConfig& config, std::span<const ParamSpec<P>> table, 
       throw_unknown_param(key, config.name, known);
     }
     check_param_value(key, value, spec->lo, spec->hi, spec->lo_open);
-    params.*(spec->member) = value;
+    if constexpr (!std::is_empty_v<P>) params.*(spec->member) = value;
   }
   return params;
 }
@@ -152,11 +157,13 @@ std::vector<ParamInfo> describe_params(std::span<const ParamSpec<P>> table, cons
                                        const Scale& scale) {
   const P resolved = read_params(config, table, scale);
   std::vector<ParamInfo> out;
-  for (const auto& s : table) {
-    bool given = false;
-    for (const auto& kv : config.params) given = given || kv.first == s.key;
-    out.push_back({std::string(s.key), std::string(s.unit), s.lo, s.hi, s.lo_open, std::string(s.doc),
-                   std::string(s.rule), resolved.*(s.member), given});
+  if constexpr (!std::is_empty_v<P>) {
+    for (const auto& s : table) {
+      bool given = false;
+      for (const auto& kv : config.params) given = given || kv.first == s.key;
+      out.push_back({std::string(s.key), std::string(s.unit), s.lo, s.hi, s.lo_open, std::string(s.doc),
+                     std::string(s.rule), resolved.*(s.member), given});
+    }
   }
   return out;
 }
