@@ -134,6 +134,10 @@ TEST(DdsSwarm, LockstepTrajectoriesEqualTheInProcessRun) {
   EXPECT_NE(summary.find("\"dds_dropped\": {}"), std::string::npos) << summary;
   // The sharing the test scenario is made for: r1 fills the pocket, so r2 is not trapped there.
   EXPECT_NE(summary.find("\"virtual_obstacles\": 1"), std::string::npos) << summary;
+  // Its provenance, as forage run's: the command that made it.
+  const auto command = summary.find("\"command\": \"");
+  ASSERT_NE(command, std::string::npos) << summary;
+  EXPECT_NE(summary.substr(command, summary.find('\n', command) - command).find(" swarm "), std::string::npos) << summary;
 }
 
 TEST(DdsSwarm, LockstepWithLatencyEqualsTheInProcessRunWithIt) {

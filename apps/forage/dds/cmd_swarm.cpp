@@ -15,6 +15,8 @@
 
 #include "dds/dds_options.hpp"
 #include "forage/io/cpu_time.hpp"
+#include "forage/io/parallel_executor.hpp"
+#include "forage/io/provenance.hpp"
 #include "forage/io/run_writers.hpp"
 #include "forage/io/scenario_loader.hpp"
 
@@ -120,7 +122,12 @@ int run_swarm(SwarmOptions& opt) {
   summary.dds_dropped = rec.dropped;
   // Agents leave once they read the stop; one that does not is killed with the rest.
   const int failed = children.reap(10.0);
-  io::write_run_directory(run_dir, text, scenario, rec.trace, summary);
+  // As forage run writes its directory: the command and machine in summary.json, and the files
+  // made on every core (the same bytes as one after another).
+  const auto executor = io::make_parallel_executor(0);
+  io::write_run_directory(run_dir, text, scenario, rec.trace, summary,
+                          {.command = io::command_line(), .machine = io::machine_description()},
+                          {.executor = executor.get()});
   print_outcome(scenario, summary, out.string());
   if (!children.cpu().empty()) {
     double total = 0.0, most = 0.0;
