@@ -314,7 +314,7 @@ TEST(Figures, ASwarmsDistancePlotCountsItsVirtualObstaclesPerBinOfTime) {
       h.trace.robots.push_back(r);
     }
     for (int k = 0; k < n; ++k) {
-      h.trace.virtual_obstacles.push_back({.center = {0, 0}, .radius = 1, .robot = static_cast<std::size_t>(k % 30), .t = at(k)});
+      h.trace.virtual_obstacles.push_back({.center = {0, 0}, .radius = 1, .robot = static_cast<std::uint32_t>(k % 30), .t = at(k)});
     }
     return h;
   };

@@ -1003,11 +1003,13 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
   // A swarm may create thousands of virtual obstacles: its distance plot draws how many in each
   // bin of about 8 px of time.
   std::optional<TimeHistogram> rate;
+  std::size_t most_in_a_bin = 0;
   if (spread && !run.virtuals.empty()) {
     std::vector<double> times;
     times.reserve(run.virtuals.size());
     for (const VirtualObstacle& v : run.virtuals) times.push_back(v.t);
     rate = time_histogram(times, a.x0, a.x1, std::max(1, static_cast<int>(std::lround(a.width / (8.0 * u)))));
+    most_in_a_bin = *std::max_element(rate->counts.begin(), rate->counts.end());
   }
 
   std::vector<LegendRow> keys;
@@ -1044,7 +1046,6 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                     }});
     if (rate) {
       // A swarm's as bars hanging from the top, how many were created in each bin of time.
-      const auto most = *std::max_element(rate->counts.begin(), rate->counts.end());
       keys.push_back({"virtual obstacles created", [u](cairo_t* c, Vec2 p) {
                         for (const auto& [dx, h] : {std::pair{-9.0, 12.0}, std::pair{-3.0, 6.0}, std::pair{3.0, 14.0}}) {
                           cairo_rectangle(c, p.x + dx * u, p.y - 7.0 * u, 6.0 * u, h * u);
@@ -1052,7 +1053,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
                         set_colour(c, kVirtualFill, 0.55);
                         cairo_fill(c);
                       }});
-      keys.push_back({fmt::format("per {} s, at most {}", tick_label(rate->width, rate->width), most),
+      keys.push_back({fmt::format("per {} s, at most {}", tick_label(rate->width, rate->width), most_in_a_bin),
                       [](cairo_t*, Vec2) {}});
     } else if (!run.virtuals.empty()) {
       // As the plot draws them: a dotted line with a dot.
@@ -1093,7 +1094,7 @@ void draw_series(cairo_t* cr, const Page& page, const RunView& run, Figure figur
     cairo_set_dash(cr, nullptr, 0, 0.0);
     if (rate) {
       // For a swarm, how many were created in each bin: bars from the top, the tallest 36 u.
-      const double most = static_cast<double>(*std::max_element(rate->counts.begin(), rate->counts.end()));
+      const auto most = static_cast<double>(most_in_a_bin);
       for (std::size_t k = 0; k < rate->counts.size(); ++k) {
         if (rate->counts[k] == 0) continue;
         const double x0 = a.px(rate->start + static_cast<double>(k) * rate->width);
