@@ -91,13 +91,7 @@ class TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   TempDir(TempDir&& other) noexcept : path_(std::exchange(other.path_, {})) {}
-  TempDir& operator=(TempDir&& other) noexcept {
-    if (this != &other) {
-      remove();
-      path_ = std::exchange(other.path_, {});
-    }
-    return *this;
-  }
+  TempDir& operator=(TempDir&&) = delete;
   ~TempDir() { remove(); }
 
   const std::filesystem::path& path() const& { return path_; }
