@@ -607,7 +607,7 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   widenings_ = 0;
   double least = kInfinity;
   for (int f = 0; f < 256; ++f) least = std::min(least, cost(static_cast<std::uint8_t>(f)));
-  focus_scale_ = std::isfinite(focus) ? least * map.resolution() * (1.0 - 1e-9) : 0.0;
+  focus_scale_ = std::isfinite(focus) ? least * map.resolution() * (1.0 - kFocusSlack) : 0.0;
   load_costs();
   solve();
 }
@@ -628,7 +628,7 @@ void GoalField::solve() const {
     const auto k = static_cast<std::uint32_t>(y * w_ + x);
     const double s = seed(x, y);
     if (s < value_[k]) {
-      value_[k] = s;
+      value_[k] = static_cast<float>(s);  // exact: seed() rounds
       sources.push_back({s, k});
     }
   };
@@ -645,6 +645,16 @@ void GoalField::solve() const {
     }
   }
   propagate(sources, std::isfinite(focus_));
+  // Values so large that a float's rounding of a step may pass the heuristic's slack: the bound
+  // may have left out a cell the way needs, so every value, as the whole box gives them.
+  if (partial_ && bound_ > most_focused_value()) refocus(kInfinity);
+}
+
+double GoalField::most_focused_value() const {
+  // A float's rounding of v is within v 2^-24; a step lowers the heuristic by at most its
+  // length at focus_scale_ / (1 - kFocusSlack) a metre, and raises the value by at least that
+  // less the rounding. Half the limit, for the rounding of the sums themselves.
+  return 0x1p23 * kFocusSlack * focus_scale_;
 }
 
 bool GoalField::goal_inside() const { return gx_ >= x0_ && gy_ >= y0_ && gx_ < x0_ + w_ && gy_ < y0_ + h_; }
@@ -662,7 +672,7 @@ double GoalField::seed(std::int32_t x, std::int32_t y) const {
   if (source_[2] && x == w_ - 1) side(2, y);
   if (source_[3] && y == h_ - 1) side(3, x);
   if (!std::isfinite(extra) || !std::isfinite(cost(flags_[static_cast<std::size_t>(y * w_ + x)]))) return kInfinity;
-  return octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution() + extra;
+  return stored(octile_distance(x0_ + x, y0_ + y, gx_, gy_) * map_->resolution() + extra);
 }
 
 void GoalField::coarse_sources(const MemoryMap& map) {
@@ -955,7 +965,7 @@ inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const
        t_cost[static_cast<std::size_t>(ny * w_ + x)] == kInfinity)) {
     return kInfinity;
   }
-  return value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c;
+  return stored(value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c);
 }
 
 // relax_from(), its steps and propagate()'s push are inlined by force: once propagate() had a
@@ -968,7 +978,7 @@ template <class Lowered>
     for_each_neighbour(x, y, w_, h_, +1, [&](int d, std::int32_t nx, std::int32_t ny, std::uint32_t nk) {
       const double candidate = step_value(x, y, d);
       if (candidate < value_[nk]) {
-        value_[nk] = candidate;
+        value_[nk] = static_cast<float>(candidate);  // exact: stored()
         lowered(candidate, nk, nx, ny);
       }
     });
@@ -983,9 +993,9 @@ template <class Lowered>
   auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx,
                    std::int32_t dy) __attribute__((always_inline)) {
     if (c == kInfinity) return;
-    const double candidate = v + length * c;
+    const double candidate = stored(v + length * c);
     if (candidate < value_[nk]) {
-      value_[nk] = candidate;
+      value_[nk] = static_cast<float>(candidate);
       lowered(candidate, nk, x + dx, y + dy);
     }
   };
@@ -1149,8 +1159,10 @@ void GoalField::propagate_as(std::vector<Item>& sources, bool find_bound) const 
       }
       relax_from(k, x, y, [&](double lowered, std::uint32_t nk, std::int32_t nx,
                               std::int32_t ny) __attribute__((always_inline)) {
-        const std::int64_t b = bucket_of(key_of(lowered, nx, ny));
-        assert(b >= at && b < at + slots);
+        // Below the bucket taken only by a float's rounding, in a field whose values lie beyond
+        // most_focused_value(): taken in this one, and solve() takes the whole box after.
+        const std::int64_t b = std::max(bucket_of(key_of(lowered, nx, ny)), at);
+        assert(b < at + slots);
         buckets[static_cast<std::size_t>(b & mask)].push({lowered, nk});
         ++live;
       });
@@ -1202,7 +1214,7 @@ void GoalField::for_each_step_into(std::uint32_t k, F&& f) const {
          t_cost[static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDx[d])] == kInfinity)) {
       continue;
     }
-    stop = f(uk, value_[uk] + (d >= 4 ? diagonal : straight) * c);
+    stop = f(uk, stored(value_[uk] + (d >= 4 ? diagonal : straight) * c));
   }
 }
 
@@ -1293,7 +1305,7 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
     const std::int32_t y = static_cast<std::int32_t>(k / static_cast<std::uint32_t>(w_));
     const double best = best_from_neighbours(x, y);
     if (best < value_[k]) {
-      value_[k] = best;
+      value_[k] = static_cast<float>(best);  // exact: every step and seed is stored()
       settled.push_back({best, k});
     }
   };
@@ -1306,7 +1318,7 @@ bool GoalField::update(const MemoryMap& map, std::span<const VirtualObstacle> vo
 std::size_t GoalField::memory_bytes() const {
   std::size_t rim = 0;
   for (const std::vector<double>& e : rim_extra_) rim += e.capacity() * sizeof(double);
-  return value_.capacity() * sizeof(double) + flags_.capacity() + rim + read_vos_.capacity() * sizeof(VirtualObstacle);
+  return value_.capacity() * sizeof(float) + flags_.capacity() + rim + read_vos_.capacity() * sizeof(VirtualObstacle);
 }
 
 bool GoalField::near_cut(Vec2 p) const {
@@ -1414,7 +1426,7 @@ void GoalField::refocus(double focus) const {
 }
 
 std::size_t GoalField::valued_cells() const {
-  return static_cast<std::size_t>(std::count_if(value_.begin(), value_.end(), [](double v) { return std::isfinite(v); }));
+  return static_cast<std::size_t>(std::count_if(value_.begin(), value_.end(), [](float v) { return std::isfinite(v); }));
 }
 
 double GoalField::at(Vec2 p) const {

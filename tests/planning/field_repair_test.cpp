@@ -147,8 +147,10 @@ std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Cost c
         const int nx = x + dx, ny = y + dy;
         if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h || blocked(nx, ny)) continue;
         if (dx != 0 && dy != 0 && (blocked(x + dx, y) || blocked(x, y + dy))) continue;
-        // The field's arithmetic, to the bit: the step's length times the cost, then added.
-        const double n = v + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res * c[static_cast<std::size_t>(ny * w + nx)];
+        // The field's arithmetic, to the bit: the step's length times the cost, then added, and
+        // the sum held as a float.
+        const double n = static_cast<float>(
+            v + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res * c[static_cast<std::size_t>(ny * w + nx)]);
         if (n < d[static_cast<std::size_t>(ny * w + nx)]) {
           d[static_cast<std::size_t>(ny * w + nx)] = n;
           open.push({n, ny * w + nx});
@@ -162,7 +164,9 @@ std::vector<double> brute_field(int w, int h, int gx, int gy, double res, Cost c
 TEST(FieldWindow, ACutFieldAgreesWithTheWholeGridWhenNothingIsKnownBeyondIt) {
   // A wall across the way, 3 m ahead of the robot; the goal 250 m off, beyond kMaxSide cells;
   // unknown ground costs 1. The cut sides hold the octile distance, which is what free ground
-  // beyond gives: the robot's value is the whole grid's (brute-force Dijkstra).
+  // beyond gives: the robot's value is the whole grid's (brute-force Dijkstra), but for the
+  // rounding to a float of each step of the two ways, which differ: half a float's last place
+  // a step, at most.
   MemoryMap map({{0.0, 0.0}, {400.0, 200.0}}, 0.25);
   const Vec2 robot{60.0, 100.0}, goal{310.0, 100.0};
   for (double y = 95.0; y <= 104.0; y += 0.1) {
@@ -180,7 +184,9 @@ TEST(FieldWindow, ACutFieldAgreesWithTheWholeGridWhenNothingIsKnownBeyondIt) {
   for (int dy = -8; dy <= 8; dy += 4) {
     for (int dx = -8; dx <= 8; dx += 4) {
       const Vec2 c = map.center(rx + dx, ry + dy);
-      EXPECT_NEAR(field.at(c), truth[static_cast<std::size_t>((ry + dy) * map.width() + rx + dx)], 1e-9) << dx << ", " << dy;
+      const double want = truth[static_cast<std::size_t>((ry + dy) * map.width() + rx + dx)];
+      const double steps = want / map.resolution();
+      EXPECT_NEAR(field.at(c), want, steps * want * 0x1p-24) << dx << ", " << dy;
     }
   }
 }
@@ -262,7 +268,7 @@ void expect_reads_as(const GoalField& focused, const GoalField& whole, const Mem
 // cells out, or it saves nothing. Buckets (unknown ground at 2) and the heap (at 1e5), both
 // rules swbfo focuses, a box holding the goal and a box cut round the robot.
 TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
-  int fewer = 0, cases = 0;
+  int fewer = 0, cases = 0, dear_cases = 0;
   for (const double unknown : {2.0, 1e5}) {
     for (const FieldRule rule : {FieldRule::Plan, FieldRule::Explore}) {
       for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -277,9 +283,14 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
         SCOPED_TRACE(testing::Message() << "unknown " << unknown << " rule " << static_cast<int>(rule) << " seed " << seed);
         ASSERT_EQ(focused.cut(), cut);
         if (!std::isfinite(whole.at(robot))) continue;
-        ++cases;
+        // A way dear enough (unseen ground at 1e5 a metre) lies beyond the values for which a
+        // float's rounding leaves the focus sound (2^17 of the least step, 32.8 km here: see
+        // GoalField::most_focused_value()); the field then values the whole box.
+        const bool dear = whole.at(robot) + 8.0 > 0x1p17 * 0.25;
+        ++(dear ? dear_cases : cases);
         const std::size_t valued = focused.valued_cells();
-        fewer += valued < whole.valued_cells() ? 1 : 0;
+        if (dear) EXPECT_EQ(valued, whole.valued_cells());
+        else fewer += valued < whole.valued_cells() ? 1 : 0;
         // The way down, and every neighbour of it step_down() reads, lie within the focus.
         EXPECT_EQ(focused.descent(robot, 4000), whole.descent(robot, 4000));
         EXPECT_EQ(focused.valued_cells(), valued);
@@ -289,6 +300,7 @@ TEST(FieldFocus, AFocusedFieldReadsAsTheWholeBox) {
   }
   EXPECT_GE(cases, 20);
   EXPECT_EQ(fewer, cases);
+  EXPECT_GE(dear_cases, 1);
 }
 
 // A read just beyond the focus (the robot a few cells off the way the bound was found on)
@@ -430,8 +442,10 @@ TEST(MemoryBound, ASwbfoRobotsBytesStayBoundedOnALongRun) {
   while (sim.step()) most = std::max(most, sim.planner_memory_bytes());
   EXPECT_EQ(sim.trace().robots[0].status, RobotStatus::Reached);
   // The bound: tiles within kMaxSide cells of the robot (a 1 KB tile per 32 x 32 cells, 2·768
-  // cells across and 60 m high: 50 x 8 tiles), and the field's box.
-  EXPECT_LT(most, std::size_t{50 * 8 * 1200 + GoalField::kMaxSide * GoalField::kMaxSide * 9});
+  // cells across and 60 m high: 50 x 8 tiles), and the field's box, at most kMaxSide cells long
+  // and the arena's 240 high, at 5 bytes a cell (a float's value and a byte of flags).
+  const std::size_t field = GoalField::kMaxSide * 240 * 5;
+  EXPECT_LT(most, std::size_t{50 * 8 * 1200} + field) << most;
 }
 
 TEST(MemoryBound, ARobotThatHasArrivedFreesItsField) {
@@ -448,7 +462,7 @@ TEST(MemoryBound, ARobotThatHasArrivedFreesItsField) {
   while (sim.step()) before = sim.planner_memory_bytes();
   ASSERT_EQ(sim.trace().robots[0].status, RobotStatus::Reached);
   const std::size_t after = sim.planner_memory_bytes();
-  // The field covers the arena (480 x 240 cells at 0.25 m, 9 bytes each, about 1 MB); the map
+  // The field covers the arena (480 x 240 cells at 0.25 m, 5 bytes each, 576 kB); the map
   // the cells the robot saw (a tile of 1 KB per 32 x 32 cells).
   EXPECT_GT(before, std::size_t{500000});
   EXPECT_LT(after, before / 4) << before << " -> " << after;

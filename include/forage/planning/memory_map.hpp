@@ -355,7 +355,7 @@ class GoalField {
   /// A value read: the box cell k's, with every value computed first when k has none for want
   /// of the focus only.
   double read(std::size_t k) const {
-    const double v = value_[k];
+    const double v = value_[k];  // a float's, exactly
     return v != kInfinity || !partial_ ? v : read_beyond(k);
   }
   /// read() of a cell without a value in a field with cells left out: the focus widened (at
@@ -380,15 +380,25 @@ class GoalField {
   std::array<std::vector<double>, 4> rim_extra_;
   // The values are mutable because a focused field computes the ones beyond its focus on the
   // first read that needs them: reading stays a const act, and gives what the box holds.
-  mutable std::vector<double> value_;
+  // Held as floats, half a double's bytes: a field is most of what a robot holds (issue 14.4).
+  // Every value is a float's, rounded from the double sum that made it (stored()), so that a
+  // repair, a focus and the whole box compute the same bits.
+  mutable std::vector<float> value_;
+  /// A value as the field holds it.
+  static double stored(double v) { return static_cast<float>(v); }
+  /// The most a value may be for a focused field's bound to stand: the float's rounding of a
+  /// step stays within the heuristic's slack (kFocusSlack of the least step) below it.
+  double most_focused_value() const;
+  /// What the focus's heuristic leaves off the least cost a cell may have.
+  static constexpr double kFocusSlack = 0x1p-6;
   std::vector<std::uint8_t> flags_;  // per box cell, what the values were computed from
   // What flags_ was read at: the map's stamp and its layer's, and the virtual obstacles; a
   // repair reads again only the tiles changed since (issue 14.4).
   std::uint64_t read_stamp_ = 0, read_layer_stamp_ = 0;
   std::vector<VirtualObstacle> read_vos_;
   // The focus: the robot's box cell at compute(), the margin [m] (infinite: none), the metres
-  // per cell of octile distance of heuristic() (a hair under the least cost any cell may have,
-  // so that a step never lowers value + heuristic, whatever the rounding), and the bound on
+  // per cell of octile distance of heuristic() (kFocusSlack under the least cost any cell may
+  // have, so that a step never lowers value + heuristic, whatever the rounding), and the bound on
   // value + heuristic below which every cell holds its value; partial_ when cells at or above
   // it hold none.
   std::int32_t fx_ = 0, fy_ = 0;
