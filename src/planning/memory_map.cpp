@@ -925,44 +925,41 @@ void for_each_neighbour(std::int32_t x, std::int32_t y, std::int32_t w, std::int
 
 }  // namespace
 
-// The per-cell costs of the field being computed or repaired, made from flags_ by load_costs().
-static thread_local std::vector<double> t_cost;
-// The least and the most of its finite costs.
+// The costs of the field being computed or repaired, by flag byte, made by load_costs(): a
+// cell's cost is its flags' (cost_at()), read from 256 entries rather than from an array of the
+// box's cells made anew for every field and repair.
+static thread_local std::array<double, 256> t_cost_of;
+// The least and the most of the finite costs any cell may have under the rule: they size the
+// buckets (propagate()), which give the same values whatever their width.
 static thread_local double t_cost_least = 1.0, t_cost_most = 1.0;
 
 void GoalField::load_costs() const {
-  t_cost.resize(flags_.size());
-  // The cost of every flag byte once, not of every cell: a field has few distinct bytes.
-  std::array<double, 256> of_flags;
-  for (int f = 0; f < 256; ++f) of_flags[static_cast<std::size_t>(f)] = cost(static_cast<std::uint8_t>(f));
-  std::array<bool, 256> present{};
-  for (std::size_t k = 0; k < flags_.size(); ++k) {
-    t_cost[k] = of_flags[flags_[k]];
-    present[flags_[k]] = true;
-  }
   t_cost_least = kInfinity;
   t_cost_most = 0.0;
   for (int f = 0; f < 256; ++f) {
-    const double c = of_flags[static_cast<std::size_t>(f)];
-    if (!present[static_cast<std::size_t>(f)] || !std::isfinite(c)) continue;
+    const double c = cost(static_cast<std::uint8_t>(f));
+    t_cost_of[static_cast<std::size_t>(f)] = c;
+    if (!std::isfinite(c)) continue;
     t_cost_least = std::min(t_cost_least, c);
     t_cost_most = std::max(t_cost_most, c);
   }
   if (!std::isfinite(t_cost_least)) t_cost_least = t_cost_most = 1.0;  // nothing to enter
 }
 
+[[gnu::always_inline]] inline double GoalField::cost_at(std::size_t k) const { return t_cost_of[flags_[k]]; }
+
 inline double GoalField::step_value(std::int32_t x, std::int32_t y, int d) const {
   // From (x, y) into its neighbour d: infinite when the rule forbids the step. One expression
   // for compute() and update(), so that both give the same bits.
   const std::int32_t nx = x + kDx[d], ny = y + kDy[d];
-  const double c = t_cost[static_cast<std::size_t>(ny * w_ + nx)];
+  const double c = cost_at(static_cast<std::size_t>(ny * w_ + nx));
   if (c == kInfinity) return kInfinity;
   const bool diagonal = d >= 4;
   // A planned diagonal step may not cut the corner of a cell it may not enter; the optimistic
   // test lets it (the body may pass where two cells only touch).
   if (diagonal && rule_ != FieldRule::Solid &&
-      (t_cost[static_cast<std::size_t>(y * w_ + nx)] == kInfinity ||
-       t_cost[static_cast<std::size_t>(ny * w_ + x)] == kInfinity)) {
+      (cost_at(static_cast<std::size_t>(y * w_ + nx)) == kInfinity ||
+       cost_at(static_cast<std::size_t>(ny * w_ + x)) == kInfinity)) {
     return kInfinity;
   }
   return stored(value_[static_cast<std::size_t>(y * w_ + x)] + (diagonal ? std::numbers::sqrt2 : 1.0) * map_->resolution() * c);
@@ -989,7 +986,7 @@ template <class Lowered>
   const double v = value_[k];
   const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
   const auto w = static_cast<std::uint32_t>(w_);
-  const double east = t_cost[k + 1], west = t_cost[k - 1], north = t_cost[k + w], south = t_cost[k - w];
+  const double east = cost_at(k + 1), west = cost_at(k - 1), north = cost_at(k + w), south = cost_at(k - w);
   auto enter = [&](std::uint32_t nk, double c, double length, std::int32_t dx,
                    std::int32_t dy) __attribute__((always_inline)) {
     if (c == kInfinity) return;
@@ -1006,10 +1003,10 @@ template <class Lowered>
   // A diagonal step may not cut the corner of a cell it may not enter (but under the Solid rule).
   const bool corners = rule_ != FieldRule::Solid;
   auto open = [&](double a, double b) { return !corners || (a != kInfinity && b != kInfinity); };
-  if (open(east, north)) enter(k + w + 1, t_cost[k + w + 1], diagonal, 1, 1);
-  if (open(east, south)) enter(k - w + 1, t_cost[k - w + 1], diagonal, 1, -1);
-  if (open(west, north)) enter(k + w - 1, t_cost[k + w - 1], diagonal, -1, 1);
-  if (open(west, south)) enter(k - w - 1, t_cost[k - w - 1], diagonal, -1, -1);
+  if (open(east, north)) enter(k + w + 1, cost_at(k + w + 1), diagonal, 1, 1);
+  if (open(east, south)) enter(k - w + 1, cost_at(k - w + 1), diagonal, 1, -1);
+  if (open(west, north)) enter(k + w - 1, cost_at(k + w - 1), diagonal, -1, 1);
+  if (open(west, south)) enter(k - w - 1, cost_at(k - w - 1), diagonal, -1, -1);
 }
 
 void GoalField::propagate(std::vector<Item>& sources, bool find_bound) const {
@@ -1202,7 +1199,7 @@ void GoalField::for_each_step_into(std::uint32_t k, F&& f) const {
   }
   // Inside the rim: step_value()'s arithmetic, with k's cost loaded once (a step into a cell
   // that may not be entered gives nothing) and no bounds to test.
-  const double c = t_cost[k];
+  const double c = cost_at(k);
   if (c == kInfinity) return;
   const auto w = static_cast<std::int32_t>(w_);
   const double straight = 1.0 * map_->resolution(), diagonal = std::numbers::sqrt2 * map_->resolution();
@@ -1210,8 +1207,8 @@ void GoalField::for_each_step_into(std::uint32_t k, F&& f) const {
     const auto uk = static_cast<std::uint32_t>(static_cast<std::int32_t>(k) - kDy[d] * w - kDx[d]);
     if (!std::isfinite(value_[uk])) continue;
     if (d >= 4 && rule_ != FieldRule::Solid &&
-        (t_cost[static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDy[d] * w)] == kInfinity ||
-         t_cost[static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDx[d])] == kInfinity)) {
+        (cost_at(static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDy[d] * w)) == kInfinity ||
+         cost_at(static_cast<std::size_t>(static_cast<std::int32_t>(k) - kDx[d])) == kInfinity)) {
       continue;
     }
     stop = f(uk, stored(value_[uk] + (d >= 4 ? diagonal : straight) * c));

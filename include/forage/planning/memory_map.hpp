@@ -334,8 +334,10 @@ class GoalField {
   template <class F>
   void for_each_step_into(std::uint32_t k, F&& f) const;
   double best_from_neighbours(std::int32_t x, std::int32_t y) const;
-  /// Fills the thread's cost scratch from flags_, for step_value().
+  /// Fills the thread's table of costs by flag byte under the rule, for cost_at().
   void load_costs() const;
+  /// The cost of entering box cell k, from its flags, by the table load_costs() made.
+  double cost_at(std::size_t k) const;
   /// Lowers the neighbours that (box index) k's value steps into more cheaply, and calls
   /// lowered(value, index) for each.
   template <class Lowered>
