@@ -125,7 +125,8 @@ std::size_t SwbfoPlanner::memory_bytes() const {
   constexpr std::size_t kNode = 2 * sizeof(void*) + sizeof(std::uint64_t);  // a node of way_cells_
   return map_.memory_bytes() + field_.memory_bytes() + path_.capacity() * sizeof(Vec2) +
          changed_.capacity() * sizeof(std::uint64_t) + way_cells_.size() * kNode +
-         way_cells_.bucket_count() * sizeof(void*) + known_vos_.capacity() * sizeof(VirtualObstacle) +
+         way_cells_.bucket_count() * sizeof(void*) + way_flags_.capacity() * sizeof(WayFlags) +
+         way_tiles_.capacity() * sizeof(WayTile) + known_vos_.capacity() * sizeof(VirtualObstacle) +
          last_candidates_.capacity() * sizeof(Vec2);
 }
 
@@ -134,7 +135,7 @@ void SwbfoPlanner::finished() {
   field_ = GoalField{};
   field_valid_ = false;
   std::unordered_set<std::uint64_t>().swap(way_cells_);
-  std::vector<MapCell>().swap(way_flags_);
+  std::vector<WayFlags>().swap(way_flags_);
   std::vector<WayTile>().swap(way_tiles_);
   std::vector<std::uint64_t>().swap(changed_);
   changed_checked_ = 0;
@@ -243,7 +244,7 @@ bool SwbfoPlanner::way_touched() const {
       const MapLayer::Tile* t = layer_->tile(w.tx, w.ty);
       if (t == nullptr || t->blocking_stamp <= field_layer_stamp_) continue;
       for (std::size_t k = w.begin; k < w.end; ++k) {
-        const MapCell& c = way_flags_[k];
+        const WayFlags& c = way_flags_[k];
         if (((map_.flags(c.ix, c.iy) ^ c.flags) & ~kMapSeen) != 0) return true;
       }
     }
@@ -593,7 +594,7 @@ void SwbfoPlanner::refresh_field(const Observation& obs) {
     }
   }
   // The way's cells by tile, for way_touched()'s look at the layer's tiles.
-  std::sort(way_flags_.begin(), way_flags_.end(), [](const MapCell& u, const MapCell& v) {
+  std::sort(way_flags_.begin(), way_flags_.end(), [](const WayFlags& u, const WayFlags& v) {
     const auto ku = cell_key(u.ix / MapLayer::kTile, u.iy / MapLayer::kTile);
     const auto kv = cell_key(v.ix / MapLayer::kTile, v.iy / MapLayer::kTile);
     return ku != kv ? ku < kv : cell_key(u.ix, u.iy) < cell_key(v.ix, v.iy);

@@ -160,7 +160,11 @@ class SwbfoPlanner final : public LocalPlanner {
     std::size_t begin = 0, end = 0;  // its cells in way_flags_
   };
   std::vector<WayTile> way_tiles_;
-  std::vector<MapCell> way_flags_;   // the way's cells with their flags then, by tile
+  struct WayFlags {
+    std::int32_t ix = 0, iy = 0;
+    std::uint8_t flags = 0;  // the cell's flags when the field was made
+  };
+  std::vector<WayFlags> way_flags_;  // the way's cells with their flags then, by tile
   bool closed_cleared_ = false;      // the swarm's closed ways are tried again
   std::size_t forget_check_bytes_ = 64 * 1024;  // the map is pruned when it holds more
   std::vector<VirtualObstacle> known_vos_;
