@@ -518,6 +518,14 @@ void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>*
   }
 }
 
+// The costs of the field being computed or repaired, by flag byte, made by load_costs(): a
+// cell's cost is its flags' (cost_at()), read from 256 entries rather than from an array of the
+// box's cells made anew for every field and repair.
+static thread_local std::array<double, 256> t_cost_of;
+// The least and the most of the finite costs any cell may have under the rule: they size the
+// buckets (propagate()), which give the same values whatever their width.
+static thread_local double t_cost_least = 1.0, t_cost_most = 1.0;
+
 void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos,
                         FieldRule rule, double vo_cost, double roomy_cost, double tight_cost, double window, double unknown_cost,
                         bool walls_beyond, double focus) {
@@ -605,10 +613,8 @@ void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<c
   fy_ = ry - y0_;
   focus_ = focus;
   widenings_ = 0;
-  double least = kInfinity;
-  for (int f = 0; f < 256; ++f) least = std::min(least, cost(static_cast<std::uint8_t>(f)));
-  focus_scale_ = std::isfinite(focus) ? least * map.resolution() * (1.0 - kFocusSlack) : 0.0;
   load_costs();
+  focus_scale_ = std::isfinite(focus) ? t_cost_least * map.resolution() * (1.0 - kFocusSlack) : 0.0;
   solve();
 }
 
@@ -924,14 +930,6 @@ void for_each_neighbour(std::int32_t x, std::int32_t y, std::int32_t w, std::int
 }
 
 }  // namespace
-
-// The costs of the field being computed or repaired, by flag byte, made by load_costs(): a
-// cell's cost is its flags' (cost_at()), read from 256 entries rather than from an array of the
-// box's cells made anew for every field and repair.
-static thread_local std::array<double, 256> t_cost_of;
-// The least and the most of the finite costs any cell may have under the rule: they size the
-// buckets (propagate()), which give the same values whatever their width.
-static thread_local double t_cost_least = 1.0, t_cost_most = 1.0;
 
 void GoalField::load_costs() const {
   t_cost_least = kInfinity;
