@@ -522,8 +522,9 @@ void MemoryMap::sense(const Observation& obs, double keep, std::vector<MapCell>*
 // cell's cost is its flags' (cost_at()), read from 256 entries rather than from an array of the
 // box's cells made anew for every field and repair.
 static thread_local std::array<double, 256> t_cost_of;
-// The least and the most of the finite costs any cell may have under the rule: they size the
-// buckets (propagate()), which give the same values whatever their width.
+// The least and the most of the finite costs any cell may have under the rule: the least scales
+// the focus's heuristic (compute()), and both size the buckets (propagate()), which give the same
+// values whatever their width.
 static thread_local double t_cost_least = 1.0, t_cost_most = 1.0;
 
 void GoalField::compute(const MemoryMap& map, Vec2 goal, Vec2 robot, std::span<const VirtualObstacle> vos,
